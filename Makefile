@@ -1,0 +1,29 @@
+# Quick start: `make run` (install + run the bundled example), `make test` (install + run the tests).
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: run test lint bench clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+run: $(STAMP)
+	$(BIN)/sphlink check examples/dambreak2d/CaseDambreak2D_Def.xml
+	$(BIN)/sphlink gencase examples/dambreak2d/CaseDambreak2D_Def.xml -o out/dambreak2d
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests benchmarks
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_gencase.py
+
+clean:
+	rm -rf $(VENV) out

@@ -1,0 +1,3 @@
+from sphlink.cli import main
+
+main()

@@ -1,0 +1,56 @@
+"""STL files (``drawfilestl``) as :class:`~sphlink.case.geometry.shapes.TriMesh` shapes."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from sphlink.case.geometry.shapes import TriMesh
+
+__all__ = ["read_stl_shape", "load_stl_triangles"]
+
+
+def load_stl_triangles(path: str) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices (V,3) and triangles (T,3) of an ASCII or binary STL, duplicate vertices merged."""
+    from stl import mesh as stl_mesh
+
+    try:
+        m = stl_mesh.Mesh.from_file(path)
+    except Exception as exc:  # numpy-stl raises several types for malformed files
+        raise ValueError(f"cannot read STL file '{path}': {exc}") from None
+    tri = np.asarray(m.vectors, dtype=float).reshape(-1, 3)
+    if not len(tri) or not np.isfinite(tri).all():
+        raise ValueError(f"STL file '{path}' has no valid triangles")
+    verts, inv = np.unique(np.round(tri, 9), axis=0, return_inverse=True)
+    return verts, inv.reshape(-1, 3).astype(np.int64)
+
+
+def _rot(ax: float, ay: float, az: float) -> np.ndarray:
+    cx, sx = math.cos(math.radians(ax)), math.sin(math.radians(ax))
+    cy, sy = math.cos(math.radians(ay)), math.sin(math.radians(ay))
+    cz, sz = math.cos(math.radians(az)), math.sin(math.radians(az))
+    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def read_stl_shape(path: str, transform: dict[str, Any], autofill: bool, matrix: np.ndarray) -> TriMesh:
+    """Load an STL and apply ``drawscale``, ``drawrotate`` (degrees, about x then y then z),
+    ``drawcenter`` (move the bounding-box centre there) and ``drawmove``, in that order."""
+    verts, tris = load_stl_triangles(path)
+    if "scale" in transform:
+        verts = verts * np.asarray(transform["scale"])
+    if "rotate" in transform:
+        verts = verts @ _rot(*transform["rotate"]).T
+    if "center" in transform:
+        verts = verts + (np.asarray(transform["center"]) - 0.5 * (verts.min(0) + verts.max(0)))
+    if "move" in transform:
+        verts = verts + np.asarray(transform["move"])
+    shape = TriMesh(matrix=matrix, verts=verts, tris=tris, fill_inside=autofill, source=path)
+    if autofill and not shape.closed:
+        raise ValueError(f"autofill needs a closed (watertight) mesh, but '{path}' has open edges")
+    shape.kind = "stl"
+    return shape

@@ -1,0 +1,121 @@
+"""The ``sphlink`` command line: a thin layer over the Python API.
+
+User errors (:class:`~sphlink.errors.CaseError`) print one line ``FILE:LINE: <element>: message``
+on stderr and exit with code 2 — never a traceback.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import click
+import numpy as np
+
+from sphlink import __version__
+from sphlink.errors import CaseError, SimulationError
+
+__all__ = ["main"]
+
+
+def _user_errors(fn: Callable[..., Any]) -> Callable[..., Any]:
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(*args, **kwargs)
+        except CaseError as exc:
+            click.echo(str(exc), err=True)
+            sys.exit(2)
+        except SimulationError as exc:
+            click.echo(f"simulation stopped: {exc}", err=True)
+            sys.exit(3)
+
+    return wrapper
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="sphlink")
+def cli() -> None:
+    """sphlink: DualSPHysics cases in Python (SPH fluid + multibody coupling)."""
+
+
+@cli.command()
+@click.argument("case", type=click.Path(dir_okay=False, path_type=Path))
+@_user_errors
+def check(case: Path) -> None:
+    """Parse and validate CASE (a *_Def.xml), generate its particles and print a summary."""
+    from sphlink.case import generate, load_case
+    from sphlink.case.summary import case_summary, format_summary
+
+    c = load_case(case)
+    p = generate(c)
+    click.echo(format_summary(case_summary(c, p)))
+
+
+@cli.command()
+@click.argument("case", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--out", "outdir", type=click.Path(file_okay=False, path_type=Path), required=True,
+              help="output folder")
+@_user_errors
+def gencase(case: Path, outdir: Path) -> None:
+    """Generate the particles of CASE and write them (.vtu), its shapes (.vtp) and a JSON summary."""
+    from sphlink.case import generate, load_case
+    from sphlink.case.summary import case_summary
+    from sphlink.io.atomic import write_text_atomic
+    from sphlink.io.vtk import write_particles_vtu, write_surface_vtp
+
+    t0 = time.perf_counter()
+    c = load_case(case)
+    p = generate(c)
+    t_gen = time.perf_counter() - t0
+    outdir.mkdir(parents=True, exist_ok=True)
+    write_particles_vtu(outdir / f"{c.name}_All.vtu", p.pos,
+                        {"mk": p.mk, "type": p.ptype.astype(np.int32), "idp": p.idp.astype(np.int64),
+                         "vel": p.vel, "rho": p.rho})
+    files = [f"{c.name}_All.vtu"]
+    outs = p.drawing.shapeouts if p.drawing else []
+    if not outs and p.shapes:
+        outs = [("", [s for s in p.shapes if s.mk != 0])]
+    for name, shapes in outs:
+        fname = f"{c.name}__{name or 'Shapes'}_Actual.vtp"
+        verts, tris, mks = [], [], []
+        nv = 0
+        for s in shapes:
+            v, t = s.shape.mesh()
+            if not len(t):
+                continue
+            verts.append(v)
+            tris.append(t + nv)
+            mks.append(np.full(len(t), s.mk))
+            nv += len(v)
+        if verts:
+            write_surface_vtp(outdir / fname, np.vstack(verts), np.vstack(tris), {"mk": np.concatenate(mks)})
+            files.append(fname)
+    summary = case_summary(c, p)
+    summary["files"] = files
+    summary["generation_time_s"] = t_gen
+    write_text_atomic(outdir / f"{c.name}_summary.json", json.dumps(summary, indent=2, default=_json_default))
+    click.echo(f"{c.name}: {p.n} particles (fixed {p.count(0)}, moving {p.count(1)}, floating {p.count(2)}, "
+               f"fluid {p.count(3)}) generated in {t_gen:.2f} s; wrote {len(files) + 1} files to {outdir}")
+
+
+def _json_default(o: Any) -> Any:
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.generic):
+        return o.item()
+    raise TypeError(f"not serialisable: {type(o)}")
+
+
+def main() -> None:
+    """Entry point of the ``sphlink`` console script."""
+    cli()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

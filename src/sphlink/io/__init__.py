@@ -1,0 +1,1 @@
+"""Writers and readers of sphlink's output files (VTU/VTP/PVD for ParaView, CSV, JSON)."""

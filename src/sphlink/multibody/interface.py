@@ -1,0 +1,122 @@
+"""The engine protocol: the only joint between the fluid solver and a multibody engine.
+
+Contract (every engine implements it; the coupling code imports nothing else of ``multibody``):
+
+1. ``configure(system)`` — build the engine's model from an immutable
+   :class:`~sphlink.multibody.system.MultibodySystem`.  Body ``i`` of every array below is
+   ``system.floating[i]``.
+2. ``state()`` — the committed :class:`BodyStates` (at the time of the last committed advance).
+3. ``advance(t, dt, loads, commit)`` — move the bodies from their committed state at time ``t`` to
+   ``t + dt`` under ``loads`` and return the new states.  ``commit=False`` is a *trial* (the Symplectic
+   predictor moves bodies over dt/2 without changing the committed state); ``commit=True`` makes the
+   new state the committed one (Verlet step, Symplectic corrector).  Trials never accumulate: each
+   call starts from the committed state.
+4. ``report()`` — per-body force records of the last committed advance for output (dict of arrays:
+   ``applied_force``, ``applied_torque``, and, for engines that have them, ``contact_*``/``link_*``).
+5. ``summary()`` — a printable configuration summary (engine name and version first).
+
+Loads (:class:`BodyLoads`) are the **total** force and torque on each floating body, in the world
+frame, the torque about the body's *current* centre of mass: fluid force + external forces (user
+callbacks, ``linearforce``/``angularforce`` series) + gravity ``m·g``.  Engines do not add gravity.
+Imposed velocities, DOF restrictions and ``FtPause`` are the engine's job.
+
+States (:class:`BodyStates`): centre of mass (m), orientation as unit quaternions ``(w, x, y, z)``
+rotating body-frame vectors (body frame = world axes at t = 0) to the world frame, linear (m/s) and
+angular (rad/s, world frame) velocity.  A point fixed to body i moves as
+``x = C + R·(x0 − C0)`` with velocity ``v = V + ω × (x − C)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from sphlink.multibody.system import MultibodySystem
+
+__all__ = ["BodyLoads", "BodyStates", "Engine", "quat_to_matrix", "quat_multiply", "quat_from_rotvec",
+           "quat_to_euler_xyz"]
+
+
+@dataclass
+class BodyLoads:
+    """Total force (N) and torque (N m, about the current centre) per floating body, world frame."""
+
+    force: np.ndarray  # (B, 3)
+    torque: np.ndarray  # (B, 3)
+
+    @classmethod
+    def zeros(cls, n: int) -> BodyLoads:
+        return cls(np.zeros((n, 3)), np.zeros((n, 3)))
+
+
+@dataclass
+class BodyStates:
+    """Kinematic state of the floating bodies (see module docstring for frames and units)."""
+
+    center: np.ndarray  # (B, 3)
+    quat: np.ndarray  # (B, 4) w, x, y, z
+    vel: np.ndarray  # (B, 3)
+    omega: np.ndarray  # (B, 3)
+
+    def copy(self) -> BodyStates:
+        return BodyStates(self.center.copy(), self.quat.copy(), self.vel.copy(), self.omega.copy())
+
+    def rotation(self, i: int) -> np.ndarray:
+        return quat_to_matrix(self.quat[i])
+
+
+@runtime_checkable
+class Engine(Protocol):
+    """What the coupling needs from a multibody engine (see the module docstring)."""
+
+    name: str
+    version: str
+
+    def configure(self, system: MultibodySystem) -> None: ...
+
+    def state(self) -> BodyStates: ...
+
+    def advance(self, t: float, dt: float, loads: BodyLoads, commit: bool) -> BodyStates: ...
+
+    def report(self) -> dict[str, np.ndarray]: ...
+
+    def summary(self) -> str: ...
+
+
+# --------------------------------------------------------------------------- quaternion helpers
+def quat_to_matrix(q: np.ndarray) -> np.ndarray:
+    """Rotation matrix of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton product a ⊗ b (rotation b then a)."""
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+
+
+def quat_from_rotvec(v: np.ndarray) -> np.ndarray:
+    """Quaternion of the rotation by |v| (rad) about v."""
+    ang = float(np.linalg.norm(v))
+    if ang < 1e-300:
+        return np.array([1.0, 0.0, 0.0, 0.0])
+    s = np.sin(0.5 * ang) / ang
+    return np.array([np.cos(0.5 * ang), v[0] * s, v[1] * s, v[2] * s])
+
+
+def quat_to_euler_xyz(q: np.ndarray) -> np.ndarray:
+    """Roll, pitch, yaw (deg) of R = Rz(yaw)·Ry(pitch)·Rx(roll)."""
+    r = quat_to_matrix(q)
+    pitch = np.arcsin(np.clip(-r[2, 0], -1.0, 1.0))
+    roll = np.arctan2(r[2, 1], r[2, 2])
+    yaw = np.arctan2(r[1, 0], r[0, 0])
+    return np.degrees([roll, pitch, yaw])

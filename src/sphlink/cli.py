@@ -104,6 +104,66 @@ def gencase(case: Path, outdir: Path) -> None:
                f"fluid {p.count(3)}) generated in {t_gen:.2f} s; wrote {len(files) + 1} files to {outdir}")
 
 
+@cli.command()
+@click.argument("case", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--out", "outdir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="output folder (default: <Case>_out beside the current folder)")
+@click.option("--tmax", type=float, default=None, help="simulated time [s] (default: the case's TimeMax)")
+@click.option("--tout", type=float, default=None, help="output interval [s] (default: the case's TimeOut)")
+@click.option("--threads", type=int, default=None, help="CPU threads (default: all cores)")
+@click.option("--dp", type=float, default=None, help="override the particle spacing of the case [m]")
+@click.option("--no-progress", is_flag=True, help="no progress bar")
+@_user_errors
+def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
+        dp: float | None, no_progress: bool) -> None:
+    """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
+    from sphlink.case import load_case
+    from sphlink.run import Simulation
+
+    c = load_case(case, dp=dp)
+    out = outdir if outdir is not None else Path(f"{c.name}_out")
+    sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads)
+    click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
+               f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
+    try:
+        summary = sim.run(progress=not no_progress)
+    except SimulationError:
+        click.echo(f"outputs written so far are complete in {out}", err=True)
+        raise
+    state = "interrupted" if summary.interrupted else "finished"
+    click.echo(f"{state} at t={summary.time:.6g} s after {summary.steps} steps in {summary.wall_time:.1f} s "
+               f"({summary.particle_steps_per_second:.3g} particle-steps/s), {summary.outputs} outputs, "
+               f"{summary.particles_out} particles out")
+
+
+@cli.command()
+@click.argument("rundir", type=click.Path(file_okay=False, exists=True, path_type=Path))
+@click.option("--points", "points_file", type=click.Path(dir_okay=False, exists=True, path_type=Path),
+              help="text file of points (x y z per line): velocity, density and pressure there")
+@click.option("--line", "line", type=str, default=None,
+              help="x0,y0,z0:x1,y1,z1 - where the fluid ends along this segment (Swl gauge)")
+@click.option("--spacing", type=float, default=None, help="point spacing along --line [m] (default 0.5 dp)")
+@click.option("--front", is_flag=True, help="largest x of the fluid (dam-break front)")
+@click.option("--zmax", type=float, default=None, help="with --front: only fluid below this height [m]")
+@click.option("-o", "--out", "outfile", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="CSV file to write (default: standard output)")
+@_user_errors
+def measure(rundir: Path, points_file: Path | None, line: str | None, spacing: float | None, front: bool,
+            zmax: float | None, outfile: Path | None) -> None:
+    """Measure from the outputs of a run in RUNDIR: values at points, a surface along a line, or the front."""
+    from sphlink.measure import measure_run
+
+    if sum(x is not None and x is not False for x in (points_file, line, front or None)) != 1:
+        raise CaseError("give exactly one of --points, --line, --front")
+    text = measure_run(rundir, points_file=points_file, line=line, spacing=spacing, front=front, zmax=zmax)
+    if outfile is None:
+        click.echo(text, nl=False)
+    else:
+        from sphlink.io.atomic import write_text_atomic
+
+        write_text_atomic(outfile, text)
+
+
 def _json_default(o: Any) -> Any:
     if isinstance(o, np.ndarray):
         return o.tolist()

@@ -1,0 +1,132 @@
+"""Where fluid and bodies meet: the floating-body hook of the SPH solver.
+
+Every step the solver calls :class:`FloatingCoupling` (``stage`` = ``"verlet"``, ``"predictor"`` or
+``"corrector"``, see :mod:`sphlink.sph.solver`).  The coupling
+
+1. sums the fluid force and torque on each body from its particles' accelerations
+   (:func:`sphlink.sph.floating.body_force_sums`), the torque about the body's centre at the particles'
+   current positions;
+2. adds external loads — the case's ``linearforce``/``angularforce`` series and whatever the user
+   callback adds — and gravity ``m·g``;
+3. asks the engine (any :class:`~sphlink.multibody.interface.Engine`) to advance the bodies: a trial
+   over dt/2 for the Symplectic predictor, a committed step over dt for Verlet and the corrector, both
+   from the committed state at the start of the step, so bodies and fluid move over the same interval;
+4. places the floating particles rigidly from the new body poses (:func:`sphlink.sph.floating.place_rigid`).
+
+The user callback ``callback(ctx)`` runs once per step (before the predictor or the Verlet update)
+with a :class:`CouplingContext`: it reads ``ctx.time`` and ``ctx.states`` and may call
+``ctx.add_force(i, force, torque)`` (N, N·m, world frame, about the centre) — for example a power
+take-off law.  Those loads act over the whole step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sphlink.multibody.interface import BodyLoads, BodyStates, Engine, quat_to_matrix
+from sphlink.multibody.system import MultibodySystem, series_value
+from sphlink.sph.floating import body_force_sums, place_rigid
+
+__all__ = ["FloatingCoupling", "CouplingContext"]
+
+
+@dataclass
+class CouplingContext:
+    """What a user callback sees: time, committed body states, and a way to add loads."""
+
+    time: float
+    dt: float
+    states: BodyStates
+    system: MultibodySystem
+    fluid_force: np.ndarray
+    fluid_torque: np.ndarray
+    _force: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+    _torque: np.ndarray = field(repr=False, default=None)  # type: ignore[assignment]
+
+    def body_index(self, name_or_mkbound: str | int) -> int:
+        for i, b in enumerate(self.system.floating):
+            if b.name == name_or_mkbound or b.mkbound == name_or_mkbound:
+                return i
+        raise KeyError(f"no floating body {name_or_mkbound!r}")
+
+    def add_force(self, body: int | str, force=(0.0, 0.0, 0.0), torque=(0.0, 0.0, 0.0)) -> None:
+        """Add an external force (N) and torque (N·m about the centre), world frame, for this step."""
+        i = body if isinstance(body, int) else self.body_index(body)
+        self._force[i] += np.asarray(force, float)
+        self._torque[i] += np.asarray(torque, float)
+
+
+class FloatingCoupling:
+    """The solver's ``floating_update`` hook for the bodies of a :class:`MultibodySystem`."""
+
+    def __init__(self, system: MultibodySystem, engine: Engine, pos0: np.ndarray, idp0: np.ndarray,
+                 mk0: np.ndarray, callback: Callable[[CouplingContext], None] | None = None) -> None:
+        self.system = system
+        self.engine = engine
+        self.callback = callback
+        engine.configure(system)
+        bodies = system.floating
+        self.n = len(bodies)
+        self.mass = np.array([b.mass for b in bodies])
+        self.gravity = np.asarray(system.gravity, float)
+        mks = np.array([b.mk for b in bodies], dtype=np.int64)
+        self._mk_to_body = np.full(int(max(mks.max(initial=0), mk0.max(initial=0))) + 1, -1, dtype=np.int32)
+        self._mk_to_body[mks] = np.arange(self.n, dtype=np.int32)
+        # initial offsets from the body centres, indexed by particle id
+        sel = np.isin(mk0, mks)
+        ids = idp0[sel].astype(np.int64)
+        self.first_id = int(ids.min()) if len(ids) else 0
+        self.r0 = np.zeros((int(ids.max()) - self.first_id + 1 if len(ids) else 0, 3))
+        centers0 = np.array([b.center for b in bodies]).reshape(self.n, 3)
+        self.r0[ids - self.first_id] = pos0[sel] - centers0[self._mk_to_body[mk0[sel]]]
+        self.fluid_force = np.zeros((self.n, 3))
+        self.fluid_torque = np.zeros((self.n, 3))
+        self.ext_force = np.zeros((self.n, 3))
+        self.ext_torque = np.zeros((self.n, 3))
+        self._trial: BodyStates | None = None
+        self.engine_time = 0.0
+
+    def body_of(self, mk: np.ndarray) -> np.ndarray:
+        """Body index of each particle (−1 for particles of no body)."""
+        out = np.full(len(mk), -1, dtype=np.int32)
+        ok = mk < len(self._mk_to_body)
+        out[ok] = self._mk_to_body[mk[ok]]
+        return out
+
+    def _external(self, t: float, dt: float, states: BodyStates) -> None:
+        self.ext_force[:] = 0.0
+        self.ext_torque[:] = 0.0
+        for i, b in enumerate(self.system.floating):
+            f = series_value(b.linearforce, t)
+            tq = series_value(b.angularforce, t)
+            if f is not None:
+                self.ext_force[i] += np.nan_to_num(f)
+            if tq is not None:
+                self.ext_torque[i] += np.nan_to_num(tq)
+        if self.callback is not None:
+            ctx = CouplingContext(t, dt, states.copy(), self.system, self.fluid_force.copy(), self.fluid_torque.copy(),
+                                  self.ext_force, self.ext_torque)
+            self.callback(ctx)
+
+    def __call__(self, solver, dt: float, stage: str) -> None:
+        import time as _time
+
+        st = solver.state
+        body_of = self.body_of(st.mk)
+        committed = self.engine.state()
+        if stage in ("verlet", "predictor"):
+            self._external(solver.time, dt if stage == "verlet" else 2 * dt, committed)
+        ref = self._trial if (stage == "corrector" and self._trial is not None) else committed
+        ff, tf = body_force_sums(solver.ace, st.mass, st.pos, body_of, ref.center)
+        self.fluid_force, self.fluid_torque = ff, tf
+        loads = BodyLoads(force=ff + self.ext_force + self.mass[:, None] * self.gravity[None, :],
+                          torque=tf + self.ext_torque)
+        t0 = _time.perf_counter()
+        new = self.engine.advance(solver.time, dt, loads, commit=stage != "predictor")
+        self.engine_time += _time.perf_counter() - t0
+        self._trial = new if stage == "predictor" else None
+        rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(self.n, 3, 3)
+        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega)

@@ -1,0 +1,229 @@
+"""Measurements from particle states (like DualSPHysics' MeasureTool and Swl gauges).
+
+* :func:`interpolate` — velocity, density and pressure at points by Shepard-corrected kernel
+  interpolation with the Wendland kernel: ``q(x) = Σ q_b V_b W / Σ V_b W`` over fluid particles,
+  ``V_b = m_b/ρ_b``; where the kernel sum ``Σ V_b W`` is below ``kclimit`` (0.5, as MeasureTool) the
+  value is NaN (a point outside the fluid).
+* :func:`surface_along_line` — DualSPHysics' Swl gauge: walk along a line of points, compute the
+  fluid mass kernel sum ``Σ m_b V_b W`` at each, and return the first point where it drops below
+  ``masslimit`` (``coefmass·massfluid``, coefmass 0.4 in 2D and 0.5 in 3D) after having been above,
+  linearly interpolated.  A vertical line gives the free-surface elevation, a horizontal line near
+  the floor the dam-break front.
+* :func:`front_position` — the largest x of fluid particles (optionally below a height).
+* :func:`load_run` — the output times and particle files of a run (its ``.pvd``).
+
+The kernel is the solver's own (:func:`sphlink.sph.kernels.wendland_w`); neighbours come from a
+k-d tree (post-processing, not a hot loop).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+from scipy.spatial import cKDTree
+
+from sphlink.sph.kernels import kernel_constants, wendland_w
+
+__all__ = ["interpolate", "surface_along_line", "front_position", "load_run", "read_particles", "RunOutput"]
+
+
+@njit(cache=True)
+def _pair_weights(r2: np.ndarray, kc) -> np.ndarray:
+    out = np.empty(r2.shape[0], dtype=np.float64)
+    for k in range(r2.shape[0]):
+        out[k] = wendland_w(np.float32(r2[k]), kc)
+    return out
+
+
+def _pairs(points: np.ndarray, pos: np.ndarray, h: float, dim: int):
+    """(point index, particle index, W) for all pairs closer than 2h."""
+    pts = np.asarray(points, float)
+    if dim == 2:
+        tree = cKDTree(pos[:, [0, 2]])
+        lists = tree.query_ball_point(pts[:, [0, 2]], 2.0 * h)
+    else:
+        tree = cKDTree(pos)
+        lists = tree.query_ball_point(pts, 2.0 * h)
+    counts = np.array([len(x) for x in lists], dtype=np.int64)
+    pi = np.repeat(np.arange(len(pts)), counts)
+    pj = np.concatenate([np.asarray(x, dtype=np.int64) for x in lists]) if counts.sum() else np.zeros(0, np.int64)
+    d = pts[pi] - pos[pj]
+    if dim == 2:
+        d[:, 1] = 0.0
+    r2 = np.einsum("ij,ij->i", d, d)
+    w = _pair_weights(r2, kernel_constants(dim, h))
+    return pi, pj, w
+
+
+def interpolate(points: np.ndarray, pos: np.ndarray, vel: np.ndarray, rho: np.ndarray, mass: np.ndarray | float,
+                h: float, dim: int, *, rhop0: float = 1000.0, b: float | None = None, gamma: float = 7.0,
+                kclimit: float = 0.5) -> dict[str, np.ndarray]:
+    """Shepard-corrected values at ``points`` from fluid particles (arrays of the fluid only).
+
+    Returns ``vel`` (P,3) [m/s], ``rho`` (P,) [kg/m3], ``press`` (P,) [Pa] (Tait, when ``b`` is given,
+    else NaN) and ``kernelsum`` (P,) = Σ V_b W.
+    """
+    mass = np.broadcast_to(np.asarray(mass, float), rho.shape)
+    pi, pj, w = _pairs(points, pos, h, dim)
+    npt = len(points)
+    vw = mass[pj] / rho[pj] * w
+    ksum = np.bincount(pi, vw, minlength=npt)
+    out_rho = np.bincount(pi, vw * rho[pj], minlength=npt)
+    out_vel = np.stack([np.bincount(pi, vw * vel[pj, c], minlength=npt) for c in range(3)], axis=1)
+    ok = ksum >= kclimit
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out_rho = np.where(ok, out_rho / ksum, np.nan)
+        out_vel = np.where(ok[:, None], out_vel / ksum[:, None], np.nan)
+    press = b * ((out_rho / rhop0) ** gamma - 1.0) if b is not None else np.full(npt, np.nan)
+    return {"vel": out_vel, "rho": out_rho, "press": press, "kernelsum": ksum}
+
+
+def surface_along_line(p0: np.ndarray, p1: np.ndarray, spacing: float, pos: np.ndarray, rho: np.ndarray,
+                       mass: np.ndarray | float, h: float, dim: int, coefmass: float | None = None,
+                       massfluid: float | None = None) -> np.ndarray | None:
+    """Position where the fluid ends along the segment p0→p1 (Swl gauge), or None if never in fluid."""
+    p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
+    length = float(np.linalg.norm(p1 - p0))
+    n = max(int(np.floor(length / spacing)) + 1, 2)
+    s = np.linspace(0.0, 1.0, n)
+    pts = p0 + s[:, None] * (p1 - p0)
+    mass = np.broadcast_to(np.asarray(mass, float), rho.shape)
+    mf = float(massfluid if massfluid is not None else np.median(mass))
+    limit = (coefmass if coefmass is not None else (0.4 if dim == 2 else 0.5)) * mf
+    pi, pj, w = _pairs(pts, pos, h, dim)
+    value = np.bincount(pi, mass[pj] * (mass[pj] / rho[pj]) * w, minlength=n)
+    above = value >= limit
+    if not above.any():
+        return None
+    first = int(np.argmax(above))
+    below = np.nonzero(~above[first:])[0]
+    if not len(below):
+        return pts[-1]
+    k = first + int(below[0])
+    v0, v1 = value[k - 1], value[k]
+    f = (v0 - limit) / (v0 - v1) if v0 != v1 else 0.0
+    return pts[k - 1] + f * (pts[k] - pts[k - 1])
+
+
+def front_position(pos: np.ndarray, zmax: float | None = None) -> float:
+    """Largest x of the given (fluid) particles, optionally only those with z <= zmax [m]."""
+    sel = pos if zmax is None else pos[pos[:, 2] <= zmax]
+    return float(sel[:, 0].max()) if len(sel) else float("nan")
+
+
+@dataclass(frozen=True)
+class RunOutput:
+    """The outputs of a run: times [s] and particle files, in order."""
+
+    times: np.ndarray
+    files: tuple[Path, ...]
+
+
+def load_run(outdir: str | Path) -> RunOutput:
+    """Read the ``.pvd`` time index of a run folder."""
+    outdir = Path(outdir)
+    pvds = sorted(outdir.glob("*.pvd"))
+    pvds = [p for p in pvds if not p.name.endswith("_bodies.pvd")]
+    if not pvds:
+        raise FileNotFoundError(f"no .pvd file in {outdir}")
+    root = ET.parse(pvds[0]).getroot()
+    times, files = [], []
+    for ds in root.iter("DataSet"):
+        times.append(float(ds.get("timestep")))
+        files.append(pvds[0].parent / ds.get("file"))
+    return RunOutput(np.array(times), tuple(files))
+
+
+def read_particles(path: str | Path) -> dict[str, np.ndarray]:
+    """Arrays of one particle ``.vtu`` file: ``pos`` and every point field (vel, rho, press, mk, type, idp)."""
+    import meshio
+
+    m = meshio.read(str(path))
+    out = {"pos": np.asarray(m.points, float)}
+    out.update({k: np.asarray(v) for k, v in m.point_data.items()})
+    return out
+
+
+def _parse_line(text: str) -> tuple[np.ndarray, np.ndarray]:
+    from sphlink.errors import CaseError
+
+    try:
+        a, b = text.split(":")
+        p0 = np.array([float(v) for v in a.split(",")])
+        p1 = np.array([float(v) for v in b.split(",")])
+        if p0.shape != (3,) or p1.shape != (3,):
+            raise ValueError
+    except ValueError:
+        raise CaseError(f"--line '{text}': expected x0,y0,z0:x1,y1,z1") from None
+    return p0, p1
+
+
+def _read_points(path: Path) -> np.ndarray:
+    from sphlink.errors import CaseError
+
+    rows = []
+    for k, line in enumerate(Path(path).read_text(encoding="latin-1").splitlines(), 1):
+        s = line.strip()
+        if not s or s.startswith("#"):
+            continue
+        parts = s.replace(";", " ").replace(",", " ").split()
+        try:
+            vals = [float(v) for v in parts]
+        except ValueError:
+            if not rows:
+                continue  # header
+            raise CaseError(f"non-numeric point '{s}'", file=str(path), line=k) from None
+        if len(vals) != 3:
+            raise CaseError(f"expected 3 coordinates, found {len(vals)}", file=str(path), line=k)
+        rows.append(vals)
+    if not rows:
+        raise CaseError("no points", file=str(path))
+    return np.array(rows)
+
+
+def measure_run(rundir: str | Path, *, points_file: Path | None = None, line: str | None = None,
+                spacing: float | None = None, front: bool = False, zmax: float | None = None) -> str:
+    """Time series of one measurement over all outputs of a run, as CSV text (``,`` separated)."""
+    import json
+
+    from sphlink.errors import CaseError
+
+    rundir = Path(rundir)
+    info_path = rundir / "run_info.json"
+    if not info_path.is_file():
+        raise CaseError("not a sphlink run folder (run_info.json missing)", file=str(rundir))
+    info = json.loads(info_path.read_text())
+    run = load_run(rundir)
+    h, dim, mf = info["h"], info["dim"], info["massfluid"]
+    out: list[str] = []
+    if points_file is not None:
+        pts = _read_points(points_file)
+        head = ["time"] + [f"{q}_{i}" for i in range(len(pts)) for q in ("velx", "vely", "velz", "rho", "press")]
+    elif line is not None:
+        p0, p1 = _parse_line(line)
+        sp = spacing if spacing is not None else 0.5 * info["dp"]
+        head = ["time", "x", "y", "z"]
+    else:
+        head = ["time", "front_x"]
+    out.append(",".join(head))
+    for t, f in zip(run.times, run.files, strict=True):
+        d = read_particles(f)
+        fl = d["type"] == 3
+        pos, rho = d["pos"][fl], d["rho"][fl].astype(float)
+        if points_file is not None:
+            r = interpolate(pts, pos, d["vel"][fl].astype(float), rho, mf, h, dim, rhop0=info["rhop0"], b=info["b"],
+                            gamma=info["gamma"])
+            vals = []
+            for i in range(len(pts)):
+                vals += [*r["vel"][i], r["rho"][i], r["press"][i]]
+        elif line is not None:
+            s = surface_along_line(p0, p1, sp, pos, rho, mf, h, dim, massfluid=mf)
+            vals = list(s) if s is not None else [float("nan")] * 3
+        else:
+            vals = [front_position(pos, zmax)]
+        out.append(",".join([f"{t:.9g}"] + [f"{v:.9g}" for v in vals]))
+    return "\n".join(out) + "\n"

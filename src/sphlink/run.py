@@ -1,0 +1,323 @@
+"""The time loop: a case, its particles and the fluid solver, with outputs on schedule.
+
+:class:`Simulation` is the Python API behind ``sphlink run``::
+
+    sim = Simulation("CaseDambreak_Def.xml", outdir="out", tmax=0.5)
+    summary = sim.run()
+
+Outputs in ``outdir`` (all written atomically):
+
+* ``particles/Part_XXXX.vtu`` every ``TimeOut`` (fields ``vel``, ``rho``, ``press``, ``mk``, ``type``,
+  ``idp``; particles sorted by ``idp``), and ``<Case>.pvd``, the time index ParaView opens;
+* ``Run.csv``: one row per output — time, steps, dt min/mean since the previous output, particles out
+  (total), wall time, and seconds spent per phase (neighbour search, interaction, integration, other =
+  floating coupling and prescribed motion, engine = inside the multibody engine, output).
+
+Ctrl-C finishes the current step, writes an output and stops cleanly.  A run that blows up raises
+:class:`~sphlink.errors.SimulationError` after every output written before it is complete and listed.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import signal
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sphlink.case import Case, generate, load_case
+from sphlink.case.particles import FLUID, ParticleSet
+from sphlink.coupling import FloatingCoupling
+from sphlink.errors import CaseError, SimulationError
+from sphlink.io.atomic import write_text_atomic
+from sphlink.io.vtk import write_particles_vtu, write_pvd
+from sphlink.motion import CaseMotion
+from sphlink.multibody.interface import quat_to_euler_xyz
+from sphlink.multibody.system import MultibodySystem
+
+__all__ = ["Simulation", "RunSummary", "sph_config"]
+
+
+def _domain(case: Case, p: ParticleSet) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """DualSPHysics' real domain: particle bounding box ± 0.05·h, then ``<simulationdomain>``."""
+    h = p.constants.h
+    lo = p.pos.min(axis=0) - 0.05 * h
+    hi = p.pos.max(axis=0) + 0.05 * h
+    ext = p.pos.max(axis=0) - p.pos.min(axis=0)
+    sd = case.simulationdomain
+    dmin = [sd.posmin[a].apply(lo[a], ext[a], upper=False) for a in range(3)]
+    dmax = [sd.posmax[a].apply(hi[a], ext[a], upper=True) for a in range(3)]
+    if p.is2d:
+        dmin[1], dmax[1] = lo[1], hi[1]
+    for a, n in enumerate("xyz"):
+        if not dmin[a] < dmax[a]:
+            raise CaseError(f"<simulationdomain> gives an empty domain on {n}: [{dmin[a]:g}, {dmax[a]:g}]",
+                            file=case.path)
+    return tuple(dmin), tuple(dmax)
+
+
+def sph_config(case: Case, particles: ParticleSet, **overrides: Any):
+    """The solver configuration (:class:`sphlink.sph.config.SphConfig`) of a case."""
+    from sphlink.sph.config import SphConfig
+
+    c = particles.constants
+    par = case.parameters
+    dmin, dmax = _domain(case, particles)
+    kw = dict(
+        dim=c.dim, dp=c.dp, h=c.h, b=c.b, gamma=c.gamma, rhop0=c.rhop0, cs0=c.cs0, massfluid=c.massfluid,
+        massbound=c.massbound, gravity=tuple(float(g) for g in c.gravity), cflnumber=c.cflnumber,
+        kernel=par["Kernel"], visco_treatment=par["ViscoTreatment"], visco=par["Visco"],
+        visco_bound_factor=par["ViscoBoundFactor"], density_dt=par["DensityDT"],
+        density_dt_value=par["DensityDTvalue"], step_algorithm=par["StepAlgorithm"],
+        verlet_steps=par["VerletSteps"], shifting=par["Shifting"], shift_coef=par["ShiftCoef"],
+        shift_tfs=par["ShiftTFS"], dt_ini=par["DtIni"], dt_min=par["DtMin"], coef_dt_min=par["CoefDtMin"],
+        dt_fixed=par["DtFixed"], dt_all_particles=bool(par["DtAllParticles"]), rhop_out_min=par["RhopOutMin"],
+        rhop_out_max=par["RhopOutMax"], domain_min=dmin, domain_max=dmax, boundary=par["Boundary"],
+    )
+    if c.dim == 2:
+        kw["gravity"] = (kw["gravity"][0], 0.0, kw["gravity"][2])
+    kw.update(overrides)
+    try:
+        return SphConfig(**kw)
+    except ValueError as exc:
+        line = case.parameters.lines.get(_param_for(str(exc)))
+        raise CaseError(str(exc), file=case.path, line=line, element="parameter" if line else None) from None
+
+
+def _param_for(message: str) -> str:
+    """The parameter key a SphConfig error message is about, e.g. '... (Shifting)=4' -> 'Shifting'."""
+    import re
+
+    m = re.search(r"\((\w+)\)", message)
+    return m.group(1) if m else ""
+
+
+@dataclass
+class RunSummary:
+    """What a run did."""
+
+    time: float
+    steps: int
+    outputs: int
+    wall_time: float
+    particles: int
+    particles_out: int
+    interrupted: bool = False
+    timers: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def particle_steps_per_second(self) -> float:
+        return self.particles * self.steps / self.wall_time if self.wall_time > 0 else float("nan")
+
+
+_CSV_FIELDS = ["part", "time", "steps", "dt_min", "dt_mean", "particles", "particles_out", "wall_time",
+               "t_neighbours", "t_interaction", "t_integration", "t_other", "t_engine", "t_output"]
+
+
+class Simulation:
+    """A case ready to run: particles generated, solver configured, outputs planned.
+
+    Args:
+        case: a :class:`~sphlink.case.Case` or the path of a ``*_Def.xml``.
+        outdir: output folder (None: no files written).
+        tmax: simulated time [s] (default: the case's ``TimeMax``).
+        tout: output interval [s] (default: the case's ``TimeOut``).
+        threads: Numba threads (default: all cores).
+        **overrides: fields of :class:`~sphlink.sph.config.SphConfig` to override (e.g. ``dt_fixed``).
+    """
+
+    def __init__(self, case: Case | str | Path, outdir: str | Path | None = None, *, tmax: float | None = None,
+                 tout: float | None = None, threads: int | None = None, dp: float | None = None,
+                 engine: Any = None, callback: Any = None, **overrides: Any) -> None:
+        from sphlink.sph.solver import ParticleState, Solver
+
+        self.case = case if isinstance(case, Case) else load_case(case, dp=dp)
+        if threads is not None:
+            import numba
+
+            numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
+        self.particles = generate(self.case)
+        if self.particles.count(FLUID) == 0:
+            raise CaseError("the case has no fluid particles: nothing for the SPH solver to do", file=self.case.path)
+        self.config = sph_config(self.case, self.particles, **overrides)
+        p = self.particles
+        self.state = ParticleState(pos=np.array(p.pos, dtype=np.float64), vel=np.array(p.vel, dtype=np.float32),
+                                   rho=np.array(p.rho, dtype=np.float32), ptype=np.array(p.ptype, dtype=np.uint8),
+                                   mk=np.array(p.mk, dtype=np.int32), idp=np.array(p.idp, dtype=np.uint32),
+                                   mass=p.mass())
+        self.motion = CaseMotion(self.case) if self.case.motion else None
+        self.coupling: FloatingCoupling | None = None
+        if p.floatings:
+            from sphlink.multibody.rigid import RigidEngine
+
+            self.system = MultibodySystem.from_case(self.case, p)
+            self.coupling = FloatingCoupling(self.system, engine if engine is not None else RigidEngine(), p.pos,
+                                             p.idp, p.mk, callback=callback)
+        self.solver = Solver(self.config, self.state, motion=self.motion,
+                             floating_update=self.coupling)
+        self.tmax = float(self.case.parameters["TimeMax"] if tmax is None else tmax)
+        self.tout = float(self.case.parameters["TimeOut"] if tout is None else tout)
+        if not self.tout > 0:
+            raise CaseError("the output interval must be > 0", file=self.case.path)
+        self.outdir = Path(outdir) if outdir is not None else None
+        self.nfluid0 = p.count(FLUID)
+        self.parts_out_max = float(self.case.parameters["PartsOutMax"])
+        self._rows: list[dict[str, Any]] = []
+        self._pvd: list[tuple[float, str]] = []
+        self._pvd_bodies: list[tuple[float, str]] = []
+        self._body_rows: list[dict[str, float]] = []
+        self._stop = False
+        self.t_output = 0.0
+
+    # ------------------------------------------------------------------ outputs
+    def _pressure(self, rho: np.ndarray) -> np.ndarray:
+        c = self.config
+        return (c.b * ((rho.astype(np.float64) / c.rhop0) ** c.gamma - 1.0)).astype(np.float32)
+
+    def write_output(self, part: int, dt_stats: tuple[float, float], wall0: float) -> None:
+        t0 = time.perf_counter()
+        s = self.solver.state
+        if self.outdir is not None:
+            order = np.argsort(s.idp, kind="stable")
+            name = f"particles/Part_{part:04d}.vtu"
+            write_particles_vtu(self.outdir / name, s.pos[order], {
+                "vel": s.vel[order], "rho": s.rho[order], "press": self._pressure(s.rho[order]),
+                "mk": s.mk[order], "type": s.ptype[order].astype(np.int32), "idp": s.idp[order].astype(np.int64)})
+            self._pvd.append((self.solver.time, name))
+            write_pvd(self.outdir / f"{self.case.name}.pvd", self._pvd)
+        if self.coupling is not None:
+            self._write_bodies(part)
+        self.t_output += time.perf_counter() - t0
+        timers = self.solver.timers
+        self._rows.append({
+            "part": part, "time": self.solver.time, "steps": self.solver.nstep, "dt_min": dt_stats[0],
+            "dt_mean": dt_stats[1], "particles": len(s.idp), "particles_out": self.solver.nout,
+            "wall_time": time.perf_counter() - wall0, "t_neighbours": timers.get("neighbours", 0.0),
+            "t_interaction": timers.get("interaction", 0.0), "t_integration": timers.get("integration", 0.0),
+            "t_other": timers.get("other", 0.0),
+            "t_engine": self.coupling.engine_time if self.coupling is not None else 0.0, "t_output": self.t_output})
+        if self.outdir is not None:
+            buf = io.StringIO()
+            w = csv.DictWriter(buf, fieldnames=_CSV_FIELDS, lineterminator="\n")
+            w.writeheader()
+            for row in self._rows:
+                w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
+            write_text_atomic(self.outdir / "Run.csv", buf.getvalue())
+
+    @property
+    def bodies(self):
+        """Committed states of the floating bodies (:class:`~sphlink.multibody.interface.BodyStates`)."""
+        return self.coupling.engine.state() if self.coupling is not None else None
+
+    def _write_bodies(self, part: int) -> None:
+        """One row per output in ``floatings.csv`` and the body centres as ``bodies/Bodies_XXXX.vtu``."""
+        cp = self.coupling
+        st = cp.engine.state()
+        t = self.solver.time
+        row: dict[str, float] = {"time": t}
+        for i, b in enumerate(cp.system.floating):
+            name = f"mk{b.mkbound}"
+            euler = quat_to_euler_xyz(st.quat[i])
+            for label, vec in (("center", st.center[i]), ("vel", st.vel[i]), ("omega", st.omega[i]),
+                               ("fluidforce", cp.fluid_force[i]), ("fluidtorque", cp.fluid_torque[i]),
+                               ("extforce", cp.ext_force[i]), ("exttorque", cp.ext_torque[i])):
+                for c, v in zip("xyz", vec, strict=True):
+                    row[f"{name}_{label}{c}"] = float(v)
+            for c, v in zip(("roll", "pitch", "yaw"), euler, strict=True):
+                row[f"{name}_{c}"] = float(v)
+        self._body_rows.append(row)
+        if self.outdir is None:
+            return
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=list(self._body_rows[0]), lineterminator="\n")
+        w.writeheader()
+        for r in self._body_rows:
+            w.writerow({k: f"{v:.12g}" for k, v in r.items()})
+        write_text_atomic(self.outdir / "floatings.csv", buf.getvalue())
+        name = f"bodies/Bodies_{part:04d}.vtu"
+        write_particles_vtu(self.outdir / name, st.center, {
+            "vel": st.vel, "omega": st.omega, "fluidforce": cp.fluid_force, "fluidtorque": cp.fluid_torque,
+            "mkbound": np.array([b.mkbound for b in cp.system.floating], dtype=np.int32)})
+        self._pvd_bodies.append((t, name))
+        write_pvd(self.outdir / f"{self.case.name}_bodies.pvd", self._pvd_bodies)
+
+    def write_info(self) -> None:
+        """``run_info.json``: the constants post-processing (``sphlink measure``) needs."""
+        import json
+
+        from sphlink import __version__
+
+        c = self.particles.constants
+        info = {"case": self.case.name, "file": self.case.path, "sphlink": __version__, "dim": c.dim, "dp": c.dp,
+                "h": c.h, "b": c.b, "rhop0": c.rhop0, "gamma": c.gamma, "cs0": c.cs0, "massfluid": c.massfluid,
+                "massbound": c.massbound, "tmax": self.tmax, "tout": self.tout, "particles": self.particles.n}
+        write_text_atomic(self.outdir / "run_info.json", json.dumps(info, indent=2))
+
+    # ------------------------------------------------------------------ loop
+    def _on_sigint(self, signum: int, frame: Any) -> None:  # noqa: ARG002 - signal handler signature
+        if self._stop:  # second Ctrl-C: stop now
+            raise KeyboardInterrupt
+        self._stop = True
+
+    def run(self, progress: bool = True) -> RunSummary:
+        """Run to ``tmax``; returns a :class:`RunSummary` (raises SimulationError on blow-up)."""
+        wall0 = time.perf_counter()
+        part = 0
+        dts: list[float] = []
+        if self.outdir is not None:
+            self.write_info()
+        self.write_output(part, (math.nan, math.nan), wall0)
+        next_out = self.tout
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=self.tmax, unit="s", desc=self.case.name, file=sys.stderr, leave=True,
+                       bar_format="{desc}: {percentage:3.0f}%|{bar}| t={n:.4f}/{total:.4g} s "
+                                  "[{elapsed}<{remaining}{postfix}]")
+        old = None
+        try:
+            old = signal.signal(signal.SIGINT, self._on_sigint)
+        except ValueError:  # not in the main thread
+            old = None
+        interrupted = False
+        try:
+            while self.solver.time < self.tmax - 1e-12 and not self._stop:
+                t_before = self.solver.time
+                info = self.solver.step()
+                dts.append(float(info.dt))
+                if self.solver.nout > self.parts_out_max * self.nfluid0:
+                    raise SimulationError(
+                        f"step {self.solver.nstep}, t={self.solver.time:.6g} s: {self.solver.nout} fluid particles "
+                        f"excluded, more than PartsOutMax={self.parts_out_max:g} of the {self.nfluid0} initial")
+                if bar is not None:
+                    bar.update(min(self.solver.time, self.tmax) - t_before)
+                    if self.solver.nstep % 20 == 0:
+                        el = time.perf_counter() - wall0
+                        bar.set_postfix_str(f"{self.solver.nstep / el:.0f} steps/s, dt={info.dt:.3g}")
+                if self.solver.time >= next_out - 1e-12:
+                    part += 1
+                    self.write_output(part, (min(dts), float(np.mean(dts))), wall0)
+                    dts = []
+                    while next_out <= self.solver.time + 1e-12:
+                        next_out += self.tout
+            if self._stop:
+                interrupted = True
+                if dts:
+                    part += 1
+                    self.write_output(part, (min(dts), float(np.mean(dts))), wall0)
+        finally:
+            if bar is not None:
+                bar.close()
+            if old is not None:
+                signal.signal(signal.SIGINT, old)
+        return RunSummary(time=self.solver.time, steps=self.solver.nstep, outputs=part + 1,
+                          wall_time=time.perf_counter() - wall0, particles=len(self.solver.state.idp),
+                          particles_out=self.solver.nout, interrupted=interrupted,
+                          timers=dict(self.solver.timers, output=self.t_output))

@@ -1,0 +1,224 @@
+"""Run configuration of the fluid solver: the discrete options (enums) and :class:`SphConfig`.
+
+Everything here is constant during a run. The case layer builds a :class:`SphConfig` from the execution
+section of a DualSPHysics case (``<constants>`` and ``<parameters>``); the solver derives its working
+constants from it once (:func:`sphlink.sph.constants.derive_constants`) and never writes back into it.
+
+The option values are DualSPHysics' own (``Kernel=2`` is Wendland, ``ViscoTreatment=1`` artificial, ...);
+the allowed values of each option come from its enum, so the error messages and the docs use one list.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import IntEnum
+
+
+class ParticleKind(IntEnum):
+    """Particle type codes, as in DualSPHysics output files (``Type`` field)."""
+
+    FIXED = 0  #: fixed boundary (DBC wall)
+    MOVING = 1  #: boundary with prescribed motion
+    FLOATING = 2  #: particle of a floating body (moves with its body; integrated with the fluid list)
+    FLUID = 3  #: fluid particle
+
+
+class KernelKind(IntEnum):
+    """SPH kernel (``Kernel`` parameter)."""
+
+    CUBIC = 1  #: cubic spline (Monaghan & Lattanzio 1985) with tensile correction
+    WENDLAND = 2  #: Wendland C2 (quintic)
+
+
+class ViscosityKind(IntEnum):
+    """Viscosity treatment (``ViscoTreatment`` parameter)."""
+
+    ARTIFICIAL = 1  #: Monaghan (1992) artificial viscosity, alpha = ``Visco``
+    LAMINAR_SPS = 2  #: Lo & Shao laminar viscosity + Dalrymple & Rogers SPS turbulence, nu = ``Visco``
+    LAMINAR = 3  #: Lo & Shao laminar viscosity, nu = ``Visco`` [m^2/s]
+
+
+class DensityDiffusion(IntEnum):
+    """Density diffusion term (``DensityDT`` parameter)."""
+
+    NONE = 0
+    MOLTENI = 1  #: Molteni & Colagrossi (2009)
+    FOURTAKAS = 2  #: Fourtakas et al. (2019), off for particles with a boundary neighbour
+    FOURTAKAS_FULL = 3  #: Fourtakas et al. (2019), boundary neighbours skipped
+
+
+class StepAlgorithm(IntEnum):
+    """Time integrator (``StepAlgorithm`` parameter)."""
+
+    VERLET = 1
+    SYMPLECTIC = 2
+
+
+class ShiftingMode(IntEnum):
+    """Particle shifting (``Shifting`` parameter). ``4`` (advanced shifting) is not supported."""
+
+    NONE = 0
+    NOBOUND = 1  #: no shifting for particles with a boundary or floating neighbour
+    NOFIXED = 2  #: no shifting for particles with a fixed-boundary neighbour
+    FULL = 3  #: shifting for all fluid particles
+
+
+class BoundaryMethod(IntEnum):
+    """Boundary condition (``Boundary`` parameter). Only DBC is supported."""
+
+    DBC = 1  #: dynamic boundary condition (Crespo et al. 2007)
+    MDBC = 2  #: modified DBC (English et al. 2019) -- not supported
+
+
+#: Accepted spellings of ``cell_mode`` (DualSPHysics ``-cellmode:``) and their canonical name.
+CELL_MODES = {"full": "full", "2h": "full", "half": "half", "h": "half"}
+
+_UNSUPPORTED_SHIFTING = 4
+
+
+def _check_enum(name: str, value: int, enum: type[IntEnum]) -> None:
+    allowed = {int(m) for m in enum}
+    if int(value) != value or int(value) not in allowed:
+        listing = ", ".join(f"{int(m)} ({m.name.lower()})" for m in enum)
+        raise ValueError(f"{name}={value!r} is not valid; allowed values: {listing}")
+
+
+def _check_positive(name: str, value: float) -> None:
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+
+
+def _check_non_negative(name: str, value: float) -> None:
+    if not (math.isfinite(value) and value >= 0):
+        raise ValueError(f"{name} must be a non-negative finite number, got {value!r}")
+
+
+@dataclass(frozen=True)
+class SphConfig:
+    """Everything constant during a fluid run (SI units).
+
+    Field names follow DualSPHysics' execution XML (``<constants>``, ``<parameters>``); sph.md section 1 gives
+    the formulas. In 2-D the particles lie in the x-z plane at y = const.
+
+    Attributes:
+        dim: 2 or 3.
+        dp: initial inter-particle distance [m].
+        h: smoothing length [m]; kernel support is 2h.
+        b: Tait constant B [Pa].
+        gamma: Tait exponent [-].
+        rhop0: reference density [kg/m^3].
+        cs0: reference speed of sound [m/s]; the solver recomputes it as sqrt(gamma*B/rhop0), as DualSPHysics.
+        massfluid: mass of a fluid particle [kg] (per unit length in 2-D).
+        massbound: mass of a fixed or moving boundary particle [kg].
+        gravity: (gx, gy, gz) [m/s^2]; gy must be 0 in 2-D.
+        cflnumber: CFL coefficient of the variable time step [-].
+        kernel: :class:`KernelKind`.
+        visco_treatment: :class:`ViscosityKind`.
+        visco: alpha [-] (artificial) or kinematic viscosity nu [m^2/s] (laminar).
+        visco_bound_factor: multiplier of ``visco`` for fluid-boundary pairs [-].
+        density_dt: :class:`DensityDiffusion`.
+        density_dt_value: delta of the density diffusion term [-].
+        step_algorithm: :class:`StepAlgorithm`.
+        verlet_steps: Verlet does an Euler step every ``verlet_steps`` steps.
+        shifting: :class:`ShiftingMode` (4, advanced shifting, is rejected).
+        shift_coef: shifting coefficient A (negative) [-].
+        shift_tfs: free-surface threshold of the shifting divergence; 0 disables the correction [-].
+        dt_ini: initial time step [s]; 0 means h/cs0.
+        dt_min: minimum time step [s]; 0 means coef_dt_min*h/cs0.
+        coef_dt_min: coefficient of the default minimum time step [-].
+        dt_fixed: fixed time step [s]; 0 means variable.
+        dt_all_particles: include boundary particles in the maximum velocity of the time-step criterion.
+        rhop_out_min, rhop_out_max: valid fluid density range [kg/m^3]; fluid outside it is excluded.
+        domain_min, domain_max: real domain [m]; ``None`` means the bounding box of the initial particles
+            enlarged by 0.05*h on each side (DualSPHysics' default). Fluid leaving it is excluded.
+        cell_mode: neighbour-search cells of size 2h (``"full"``, ``"2h"``) or h (``"half"``, ``"h"``).
+        boundary: :class:`BoundaryMethod`; only DBC (1) is supported.
+        periodic: periodic axes (x, y, z); periodicity is not supported.
+    """
+
+    dim: int
+    dp: float
+    h: float
+    b: float
+    gamma: float
+    rhop0: float
+    cs0: float
+    massfluid: float
+    massbound: float
+    gravity: tuple[float, float, float]
+    cflnumber: float
+    kernel: int = KernelKind.WENDLAND
+    visco_treatment: int = ViscosityKind.ARTIFICIAL
+    visco: float = 0.01
+    visco_bound_factor: float = 1.0
+    density_dt: int = DensityDiffusion.NONE
+    density_dt_value: float = 0.1
+    step_algorithm: int = StepAlgorithm.VERLET
+    verlet_steps: int = 40
+    shifting: int = ShiftingMode.NONE
+    shift_coef: float = -2.0
+    shift_tfs: float = 0.0
+    dt_ini: float = 0.0
+    dt_min: float = 0.0
+    coef_dt_min: float = 0.05
+    dt_fixed: float = 0.0
+    dt_all_particles: bool = False
+    rhop_out_min: float = 700.0
+    rhop_out_max: float = 1300.0
+    domain_min: tuple[float, float, float] | None = None
+    domain_max: tuple[float, float, float] | None = None
+    cell_mode: str = "full"
+    boundary: int = BoundaryMethod.DBC
+    periodic: tuple[bool, bool, bool] = (False, False, False)
+
+    def __post_init__(self) -> None:
+        if self.dim not in (2, 3):
+            raise ValueError(f"dim={self.dim!r} is not valid; allowed values: 2, 3")
+        for name in ("dp", "h", "b", "gamma", "rhop0", "cs0", "massfluid", "massbound", "cflnumber",
+                     "coef_dt_min"):
+            _check_positive(name, float(getattr(self, name)))
+        for name in ("visco", "visco_bound_factor", "density_dt_value", "dt_ini", "dt_min", "dt_fixed",
+                     "shift_tfs"):
+            _check_non_negative(name, float(getattr(self, name)))
+        if len(self.gravity) != 3 or not all(math.isfinite(float(g)) for g in self.gravity):
+            raise ValueError(f"gravity must be three finite numbers, got {self.gravity!r}")
+        if self.dim == 2 and float(self.gravity[1]) != 0.0:
+            raise ValueError(f"gravity y must be 0 in 2-D (particles in the x-z plane), got {self.gravity!r}")
+        _check_enum("kernel (Kernel)", self.kernel, KernelKind)
+        _check_enum("visco_treatment (ViscoTreatment)", self.visco_treatment, ViscosityKind)
+        _check_enum("density_dt (DensityDT)", self.density_dt, DensityDiffusion)
+        _check_enum("step_algorithm (StepAlgorithm)", self.step_algorithm, StepAlgorithm)
+        if self.shifting == _UNSUPPORTED_SHIFTING:
+            raise ValueError("shifting (Shifting)=4: advanced shifting (fulladv) is not supported; "
+                             "use 0 (none), 1 (nobound), 2 (nofixed) or 3 (full)")
+        _check_enum("shifting (Shifting)", self.shifting, ShiftingMode)
+        if self.boundary == BoundaryMethod.MDBC:
+            raise ValueError("boundary (Boundary)=2: mDBC is not supported; only 1 (DBC) is")
+        _check_enum("boundary (Boundary)", self.boundary, BoundaryMethod)
+        if len(self.periodic) != 3 or any(self.periodic):
+            raise ValueError(f"periodic={self.periodic!r}: periodic boundaries (XPeriodicIncY, XYPeriodic, ...) "
+                             "are not supported")
+        if int(self.verlet_steps) != self.verlet_steps or self.verlet_steps < 1:
+            raise ValueError(f"verlet_steps (VerletSteps) must be an integer >= 1, got {self.verlet_steps!r}")
+        if self.shift_coef > 0:
+            raise ValueError(f"shift_coef (ShiftCoef) must be <= 0, got {self.shift_coef!r}")
+        if not self.rhop_out_min < self.rhop0 < self.rhop_out_max:
+            raise ValueError(f"rhop0={self.rhop0} must lie inside (rhop_out_min, rhop_out_max)="
+                             f"({self.rhop_out_min}, {self.rhop_out_max})")
+        if self.cell_mode not in CELL_MODES:
+            raise ValueError(f"cell_mode={self.cell_mode!r} is not valid; allowed values: "
+                             + ", ".join(repr(k) for k in CELL_MODES))
+        if (self.domain_min is None) != (self.domain_max is None):
+            raise ValueError("domain_min and domain_max must both be given or both be None")
+        if self.domain_min is not None and self.domain_max is not None:
+            if len(self.domain_min) != 3 or len(self.domain_max) != 3:
+                raise ValueError("domain_min and domain_max must have three components")
+            if not all(float(a) < float(b) for a, b in zip(self.domain_min, self.domain_max, strict=True)):
+                raise ValueError(f"domain_min={self.domain_min} must be below domain_max={self.domain_max} "
+                                 "on every axis")
+
+    @property
+    def cell_full(self) -> bool:
+        """True for 2h cells (``cell_mode`` full), False for h cells (half)."""
+        return CELL_MODES[self.cell_mode] == "full"

@@ -1,0 +1,93 @@
+"""Floating particles: fluid force and torque summed per body, and rigid placement from body poses.
+
+* :func:`body_force_sums` — ``F_k = Σ_p m_p·a_p`` and ``T_k = Σ_p (x_p − C_k) × m_p·a_p`` over the
+  particles of body k (Domínguez et al. 2022, eqs. 48–49), with ``a_p`` the SPH acceleration of the
+  particle *without* gravity.  Parallel over particle chunks with per-chunk partial sums (no atomics,
+  deterministic for a given thread count).
+* :func:`place_rigid` — floating particles placed rigidly from the body state,
+  ``x = C + R·r0`` and ``v = V + ω × (x − C)``, where ``r0`` is the particle's offset from the centre
+  at t = 0 (looked up by particle id, so the solver's reordering does not matter).  Bodies therefore
+  keep their shape exactly (DualSPHysics' explicit particle update lets them drift).
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+from numba import njit, prange
+
+__all__ = ["body_force_sums", "place_rigid"]
+
+
+@njit(parallel=True, cache=True)
+def _force_sums(ace, mass, pos, body_of, centers, nchunks):
+    n = ace.shape[0]
+    nb = centers.shape[0]
+    part = np.zeros((nchunks, nb, 6))
+    size = (n + nchunks - 1) // nchunks
+    for c in prange(nchunks):
+        i0 = c * size
+        i1 = min(n, i0 + size)
+        for i in range(i0, i1):
+            k = body_of[i]
+            if k < 0:
+                continue
+            m = np.float64(mass[i])
+            fx = m * ace[i, 0]
+            fy = m * ace[i, 1]
+            fz = m * ace[i, 2]
+            dx = pos[i, 0] - centers[k, 0]
+            dy = pos[i, 1] - centers[k, 1]
+            dz = pos[i, 2] - centers[k, 2]
+            part[c, k, 0] += fx
+            part[c, k, 1] += fy
+            part[c, k, 2] += fz
+            part[c, k, 3] += dy * fz - dz * fy
+            part[c, k, 4] += dz * fx - dx * fz
+            part[c, k, 5] += dx * fy - dy * fx
+    out = np.zeros((nb, 6))
+    for c in range(nchunks):
+        out += part[c]
+    return out
+
+
+def body_force_sums(ace: np.ndarray, mass: np.ndarray, pos: np.ndarray, body_of: np.ndarray,
+                    centers: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per-body fluid force (N) and torque (N·m about ``centers``) from particle accelerations.
+
+    ``body_of[i]`` is the body index of particle i, or −1 for particles of no body.
+    """
+    nchunks = max(1, numba.get_num_threads())
+    out = _force_sums(ace, mass, pos, body_of.astype(np.int32), np.ascontiguousarray(centers, dtype=np.float64),
+                      nchunks)
+    return out[:, :3].copy(), out[:, 3:].copy()
+
+
+@njit(parallel=True, cache=True)
+def _place(pos, vel, idp, body_of, r0, first_id, centers, rot, v, w):
+    for i in prange(pos.shape[0]):
+        k = body_of[i]
+        if k < 0:
+            continue
+        j = idp[i] - first_id
+        rx = rot[k, 0, 0] * r0[j, 0] + rot[k, 0, 1] * r0[j, 1] + rot[k, 0, 2] * r0[j, 2]
+        ry = rot[k, 1, 0] * r0[j, 0] + rot[k, 1, 1] * r0[j, 1] + rot[k, 1, 2] * r0[j, 2]
+        rz = rot[k, 2, 0] * r0[j, 0] + rot[k, 2, 1] * r0[j, 1] + rot[k, 2, 2] * r0[j, 2]
+        pos[i, 0] = centers[k, 0] + rx
+        pos[i, 1] = centers[k, 1] + ry
+        pos[i, 2] = centers[k, 2] + rz
+        vel[i, 0] = v[k, 0] + w[k, 1] * rz - w[k, 2] * ry
+        vel[i, 1] = v[k, 1] + w[k, 2] * rx - w[k, 0] * rz
+        vel[i, 2] = v[k, 2] + w[k, 0] * ry - w[k, 1] * rx
+
+
+def place_rigid(pos: np.ndarray, vel: np.ndarray, idp: np.ndarray, body_of: np.ndarray, r0: np.ndarray,
+                first_id: int, centers: np.ndarray, rotations: np.ndarray, v: np.ndarray, w: np.ndarray) -> None:
+    """Overwrite positions (float64) and velocities (float32) of floating particles in place.
+
+    ``r0[idp − first_id]`` is each floating particle's offset from its body centre at t = 0 (m);
+    ``rotations`` (B,3,3) map body offsets to the world; ``v``, ``w`` (B,3) linear/angular velocities.
+    """
+    _place(pos, vel, idp.astype(np.int64), body_of.astype(np.int32), r0, np.int64(first_id),
+           np.ascontiguousarray(centers, dtype=np.float64), np.ascontiguousarray(rotations, dtype=np.float64),
+           np.ascontiguousarray(v, dtype=np.float64), np.ascontiguousarray(w, dtype=np.float64))

@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test lint bench clean
+.PHONY: run test test-slow lint bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -14,16 +14,22 @@ $(STAMP): pyproject.toml
 
 run: $(STAMP)
 	$(BIN)/sphlink check examples/dambreak2d/CaseDambreak2D_Def.xml
-	$(BIN)/sphlink gencase examples/dambreak2d/CaseDambreak2D_Def.xml -o out/dambreak2d
+	$(BIN)/sphlink gencase examples/dambreak2d/CaseDambreak2D_Def.xml -o out/dambreak2d/gencase
+	$(BIN)/sphlink run examples/dambreak2d/CaseDambreak2D_Def.xml -o out/dambreak2d
+	$(BIN)/sphlink measure out/dambreak2d --front -o out/dambreak2d/front.csv
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_gencase.py
+	$(BIN)/python benchmarks/bench_sph.py
 
 clean:
 	rm -rf $(VENV) out

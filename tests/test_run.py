@@ -168,3 +168,37 @@ def test_measure_cli(tmp_path):
     assert float(res.output.strip().splitlines()[1].split(",")[1]) == pytest.approx(1.0)  # the column x = 0..1
     res = CliRunner().invoke(cli, ["measure", str(out), "--line", "1,2"])
     assert res.exit_code == 2
+
+
+DAMBREAK3D = ROOT / "examples" / "dambreak3d" / "CaseDambreak3D_Def.xml"
+
+
+def _run_3d(dp: float | None, tend: float) -> Simulation:
+    sim = Simulation(DAMBREAK3D, None, dp=dp, threads=2)
+    _advance(sim, tend)
+    return sim
+
+
+def _check_3d(sim: Simulation) -> None:
+    s = sim.solver.state
+    fluid = s.ptype == 3
+    assert np.isfinite(s.pos).all() and np.isfinite(s.vel).all() and np.isfinite(s.rho).all()
+    # the front has left the 0.4 m reservoir but not yet reached the building (x = 0.9 m) by much:
+    # shallow-water theory gives x_front = 0.4 + 2 sqrt(g H0) t = 0.4 + 0.68 m at t = 0.2 s for H0 = 0.3 m,
+    # real (and SPH) fronts are slower near the start; require a sensible range.
+    front = front_position(s.pos[fluid])
+    assert 0.6 < front < 1.1, front
+    assert sim.solver.nout < 0.01 * fluid.sum()
+
+
+def test_dambreak_3d_coarse():
+    """The 3D dam break of the bundled example at dp = 0.02 m runs 0.2 s with a sensible front."""
+    _check_3d(_run_3d(0.02, 0.2))
+
+
+@pytest.mark.slow
+def test_dambreak_3d_full_resolution():
+    """CaseDambreak geometry at its dp = 0.0085 (169,408 particles) runs 0.2 s on 2 threads."""
+    sim = _run_3d(None, 0.2)
+    assert sim.particles.n == 169408
+    _check_3d(sim)

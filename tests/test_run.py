@@ -202,3 +202,31 @@ def test_dambreak_3d_full_resolution():
     sim = _run_3d(None, 0.2)
     assert sim.particles.n == 169408
     _check_3d(sim)
+
+
+def test_moving_boundary_follows_case_motion(tmp_path):
+    """A <motion> block drives its boundary through the solver: the square moves exactly as mvrect says."""
+    from conftest import write_case
+
+    body = ('<setmkbound mk="0" /><drawbox><boxfill>bottom | left | right</boxfill><point x="0" y="-1" z="0" />'
+            '<size x="2" y="2" z="1" /></drawbox>'
+            '<setmkbound mk="10" /><drawbox><boxfill>solid</boxfill><point x="0.5" y="-1" z="0.2" />'
+            '<size x="0.2" y="2" z="0.2" /></drawbox>'
+            '<setmkfluid mk="0" /><fillbox x="1.5" y="0" z="0.1"><modefill>void</modefill>'
+            '<point x="0" y="-1" z="0" /><size x="2" y="2" z="0.6" /></fillbox>')
+    motion = ('<motion><objreal ref="10"><begin mov="1" start="0.01" />'
+              '<mvrect id="1" duration="-1"><vel x="0.5" y="0" z="0.1" /></mvrect></objreal></motion>')
+    case = write_case(tmp_path, body, dp=0.02, pmin=(-0.1, 0, -0.1), pmax=(2.1, 0, 1.5), extra_casedef=motion)
+    sim = Simulation(case, None)
+    s = sim.solver.state
+    mk_moving = sim.case.mkconfig.mk_of_bound(10)
+    start = {int(i): p.copy() for i, p in zip(s.idp[s.mk == mk_moving], s.pos[s.mk == mk_moving], strict=True)}
+    _advance(sim, 0.05)
+    s = sim.solver.state
+    sel = s.mk == mk_moving
+    t = sim.solver.time
+    moved = np.array([p - start[int(i)] for i, p in zip(s.idp[sel], s.pos[sel], strict=True)])
+    np.testing.assert_allclose(moved[:, 0], 0.5 * (t - 0.01), atol=1e-9)
+    np.testing.assert_allclose(moved[:, 2], 0.1 * (t - 0.01), atol=1e-9)
+    np.testing.assert_allclose(s.vel[sel][:, 0], 0.5, rtol=1e-5)
+    assert (s.ptype[sel] == 1).all()

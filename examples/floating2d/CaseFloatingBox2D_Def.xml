@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- sphlink example: a 2D box of density 500 kg/m3 released at the still-water level of a 1.5 m long
-     tank filled to 0.5 m; it sinks to its equilibrium draft (half its height) and heaves.  Lattice nodes
-     every dp = 0.02 m: the water's top row is at z = 0.50 (surface at 0.51), the box's 11 x 11 particles
-     span x 0.64-0.84, z 0.52-0.72, i.e. a 0.22 m square body whose bottom (0.51) touches the surface.
-     Used by the buoyancy validation and by the callback example. -->
+     tank filled to 0.5 m; it sinks towards its equilibrium draft (half its height) and heaves.  Lattice
+     nodes every dp = 0.02 m: the water's top row is at z = 0.50 (surface at 0.51); the box's 21 x 11
+     particles span x 0.54-0.94, z 0.52-0.72, i.e. a 0.42 m x 0.22 m body whose bottom (0.51) touches the
+     surface.  Wider than high on purpose: a square section of specific gravity 0.5 is unstable in roll.
+     Used by the floating-body tests and by the callback example (examples/callback_pto.py). -->
 <case>
     <casedef>
         <constantsdef>
@@ -39,8 +40,8 @@
                     <setmkbound mk="1" />
                     <drawbox>
                         <boxfill>solid</boxfill>
-                        <point x="0.64" y="-1" z="#Depth+0.02" />
-                        <size x="#BoxSize" y="2" z="#BoxSize" />
+                        <point x="0.54" y="-1" z="#Depth+0.02" />
+                        <size x="#2*BoxSize" y="2" z="#BoxSize" />
                     </drawbox>
                     <setmkfluid mk="0" />
                     <fillbox x="0.5" y="0" z="0.1">

@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 from scipy.spatial import cKDTree
 
+from sphlink.sph.eos import compute_pressure
 from sphlink.sph.kernels import kernel_constants, wendland_w
 
 __all__ = ["interpolate", "surface_along_line", "front_position", "load_run", "read_particles", "RunOutput"]
@@ -78,7 +79,11 @@ def interpolate(points: np.ndarray, pos: np.ndarray, vel: np.ndarray, rho: np.nd
     with np.errstate(invalid="ignore", divide="ignore"):
         out_rho = np.where(ok, out_rho / ksum, np.nan)
         out_vel = np.where(ok[:, None], out_vel / ksum[:, None], np.nan)
-    press = b * ((out_rho / rhop0) ** gamma - 1.0) if b is not None else np.full(npt, np.nan)
+    press = np.full(npt, np.nan)
+    if b is not None:
+        p32 = np.empty(npt, dtype=np.float32)
+        compute_pressure(out_rho.astype(np.float32), rhop0, b, gamma, p32)  # the solver's EOS
+        press = p32.astype(np.float64)
     return {"vel": out_vel, "rho": out_rho, "press": press, "kernelsum": ksum}
 
 

@@ -29,26 +29,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from sphlink.case.model import Case, MotionObject, MotionSegment
+from sphlink.sph.motion import rotation_matrix, translation_matrix
 
-__all__ = ["CaseMotion", "ObjectMotion", "axis_rotation"]
-
-
-def axis_rotation(p1: np.ndarray, p2: np.ndarray, angle: float) -> np.ndarray:
-    """4×4 rotation by ``angle`` (rad, right-handed) about the line through p1 and p2."""
-    a = np.asarray(p2, float) - np.asarray(p1, float)
-    a /= np.linalg.norm(a)
-    k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-    r = np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
-    m = np.eye(4)
-    m[:3, :3] = r
-    m[:3, 3] = np.asarray(p1, float) - r @ np.asarray(p1, float)
-    return m
-
-
-def _translation(d: np.ndarray) -> np.ndarray:
-    m = np.eye(4)
-    m[:3, 3] = d
-    return m
+__all__ = ["CaseMotion", "ObjectMotion"]
 
 
 @dataclass
@@ -68,45 +51,45 @@ def _segment_pose(seg: MotionSegment, tau: float, carry: _Carry) -> tuple[np.nda
         return np.eye(4), _Carry(zero, 0.0)
     if k == "mvrect":
         v = np.asarray(p["vel"], float)
-        return _translation(v * tau), _Carry(v, 0.0)
+        return translation_matrix(v * tau), _Carry(v, 0.0)
     if k == "mvrectace":
         v0 = np.asarray(p["velini"], float) if p["velini"] is not None else carry.vel
         a = np.asarray(p["ace"], float)
-        return _translation(v0 * tau + 0.5 * a * tau * tau), _Carry(v0 + a * tau, 0.0)
+        return translation_matrix(v0 * tau + 0.5 * a * tau * tau), _Carry(v0 + a * tau, 0.0)
     if k in ("mvrot", "mvrotace", "mvcir", "mvcirace"):
         if k.endswith("ace"):
             w0 = p["velini"] if p["velini"] is not None else carry.omega
             ang, w = w0 * tau + 0.5 * p["ace"] * tau * tau, w0 + p["ace"] * tau
         else:
             ang, w = p["vel"] * tau, p["vel"]
-        rot = axis_rotation(np.asarray(p["axisp1"]), np.asarray(p["axisp2"]), ang)
+        rot = rotation_matrix(p["axisp1"], np.subtract(p["axisp2"], p["axisp1"]), ang)
         if k.startswith("mvcir"):
             ref = np.asarray(p["ref"], float)
-            return _translation(rot[:3, :3] @ ref + rot[:3, 3] - ref), _Carry(zero, w)
+            return translation_matrix(rot[:3, :3] @ ref + rot[:3, 3] - ref), _Carry(zero, w)
         return rot, _Carry(zero, w)
     if k == "mvrectsinu":
         f, amp, ph = (np.asarray(p[n], float) for n in ("freq", "ampl", "phase"))
         arg = 2 * np.pi * f * tau + ph
-        return _translation(amp * np.sin(arg) - amp * np.sin(ph)), _Carry(amp * 2 * np.pi * f * np.cos(arg), 0.0)
+        return translation_matrix(amp * np.sin(arg) - amp * np.sin(ph)), _Carry(amp * 2 * np.pi * f * np.cos(arg), 0.0)
     if k in ("mvrotsinu", "mvcirsinu"):
         arg = 2 * math.pi * p["freq"] * tau + p["phase"]
         ang = p["ampl"] * (math.sin(arg) - math.sin(p["phase"]))
-        rot = axis_rotation(np.asarray(p["axisp1"]), np.asarray(p["axisp2"]), ang)
+        rot = rotation_matrix(p["axisp1"], np.subtract(p["axisp2"], p["axisp1"]), ang)
         w = p["ampl"] * 2 * math.pi * p["freq"] * math.cos(arg)
         if k == "mvcirsinu":
             ref = np.asarray(p["ref"], float)
-            return _translation(rot[:3, :3] @ ref + rot[:3, 3] - ref), _Carry(zero, w)
+            return translation_matrix(rot[:3, :3] @ ref + rot[:3, 3] - ref), _Carry(zero, w)
         return rot, _Carry(zero, w)
     if k in ("mvrectfile", "mvfile", "mvpredef"):
         times, pos = p["times"], p["positions"]
         t0 = times[0]
         cur = np.array([np.interp(t0 + tau, times, pos[:, i]) for i in range(3)])
         start = np.array([np.interp(t0, times, pos[:, i]) for i in range(3)])
-        return _translation(cur - start), _Carry(zero, 0.0)
+        return translation_matrix(cur - start), _Carry(zero, 0.0)
     if k == "mvrotfile":
         times, angles = p["times"], p["angles"]
         ang = float(np.interp(times[0] + tau, times, angles) - angles[0])
-        return axis_rotation(np.asarray(p["axisp1"]), np.asarray(p["axisp2"]), ang), _Carry(zero, 0.0)
+        return rotation_matrix(p["axisp1"], np.subtract(p["axisp2"], p["axisp1"]), ang), _Carry(zero, 0.0)
     raise ValueError(f"unknown movement type {k}")  # pragma: no cover - validated when read
 
 

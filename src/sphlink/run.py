@@ -40,6 +40,8 @@ from sphlink.io.vtk import write_particles_vtu, write_pvd
 from sphlink.motion import CaseMotion
 from sphlink.multibody.interface import quat_to_euler_xyz
 from sphlink.multibody.system import MultibodySystem
+from sphlink.sph.constants import DOMAIN_MARGIN_H
+from sphlink.sph.eos import compute_pressure
 
 __all__ = ["Simulation", "RunSummary", "sph_config"]
 
@@ -47,12 +49,12 @@ __all__ = ["Simulation", "RunSummary", "sph_config"]
 def _domain(case: Case, p: ParticleSet) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """DualSPHysics' real domain: particle bounding box ± 0.05·h, then ``<simulationdomain>``."""
     h = p.constants.h
-    lo = p.pos.min(axis=0) - 0.05 * h
-    hi = p.pos.max(axis=0) + 0.05 * h
+    lo = p.pos.min(axis=0) - DOMAIN_MARGIN_H * h
+    hi = p.pos.max(axis=0) + DOMAIN_MARGIN_H * h
     ext = p.pos.max(axis=0) - p.pos.min(axis=0)
     sd = case.simulationdomain
-    dmin = [sd.posmin[a].apply(lo[a], ext[a], upper=False) for a in range(3)]
-    dmax = [sd.posmax[a].apply(hi[a], ext[a], upper=True) for a in range(3)]
+    dmin = [sd.posmin[a].apply(lo[a], ext[a]) for a in range(3)]
+    dmax = [sd.posmax[a].apply(hi[a], ext[a]) for a in range(3)]
     if p.is2d:
         dmin[1], dmax[1] = lo[1], hi[1]
     for a, n in enumerate("xyz"):
@@ -177,8 +179,11 @@ class Simulation:
 
     # ------------------------------------------------------------------ outputs
     def _pressure(self, rho: np.ndarray) -> np.ndarray:
+        """Tait pressure (Pa, float32) of densities, with the solver's own EOS kernel."""
         c = self.config
-        return (c.b * ((rho.astype(np.float64) / c.rhop0) ** c.gamma - 1.0)).astype(np.float32)
+        press = np.empty(len(rho), dtype=np.float32)
+        compute_pressure(np.ascontiguousarray(rho, dtype=np.float32), c.rhop0, c.b, c.gamma, press)
+        return press
 
     def write_output(self, part: int, dt_stats: tuple[float, float], wall0: float) -> None:
         t0 = time.perf_counter()

@@ -224,7 +224,7 @@ class DomainLimit:
     mode: str  # "default", "fixed", "offset", "percent"
     value: float = 0.0
 
-    def apply(self, default: float, extent: float, upper: bool) -> float:
+    def apply(self, default: float, extent: float) -> float:
         """The final coordinate, given the default limit and the particle extent on that axis."""
         if self.mode == "default":
             return default

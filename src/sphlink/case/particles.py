@@ -79,8 +79,12 @@ class ParticleSet:
     floatings: tuple[FloatingBody, ...]
     constants: DerivedConstants
     is2d: bool
-    shapes: tuple[DrawnShape, ...] = ()
     drawing: Drawing | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def shapes(self) -> tuple[DrawnShape, ...]:
+        """The shapes drawn, in command order (with their mk and mesh)."""
+        return tuple(self.drawing.shapes) if self.drawing is not None else ()
 
     @property
     def n(self) -> int:
@@ -206,7 +210,7 @@ def generate(case: Case) -> ParticleSet:
     for a in arrays.values():
         a.setflags(write=False)
     return ParticleSet(**arrays, blocks=tuple(blocks), floatings=tuple(floatings), constants=constants,
-                       is2d=case.is2d, shapes=tuple(drawing.shapes), drawing=drawing)
+                       is2d=case.is2d, drawing=drawing)
 
 
 def _initial_state(case: Case, c: DerivedConstants, pos: np.ndarray, ptype: np.ndarray, codes: np.ndarray,

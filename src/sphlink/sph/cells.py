@@ -172,10 +172,12 @@ def permute_2d(src, perm, n, dst):
 
 
 @njit(parallel=True, cache=True)
-def _neighbour_counts(pos, nb, n, cell, begin_b, begin_f, ncx, ncy, ncz, srange, radius2, counts):
+def _neighbour_scan(pos, nb, n, cell, begin_b, begin_f, ncx, ncy, ncz, srange, radius2, fill, offsets, out):
+    """Neighbours with ``0 < r <= radius`` of each particle: counts into ``out[i]`` (``fill`` False) or their
+    indices into ``out[offsets[i]:]`` (``fill`` True, after a counting pass)."""
     for i in prange(n):
         x0, x1, y0, y1, z0, z1 = cell_search_box(cell[i], ncx, ncy, ncz, srange)
-        cnt = 0
+        k = offsets[i] if fill else 0
         for part in range(2):
             begin = begin_b if part == 0 else begin_f
             for zz in range(z0, z1 + 1):
@@ -187,28 +189,11 @@ def _neighbour_counts(pos, nb, n, cell, begin_b, begin_f, ncx, ncy, ncz, srange,
                         dz = pos[i, 2] - pos[j, 2]
                         rr2 = dx * dx + dy * dy + dz * dz
                         if rr2 <= radius2 and j != i:
-                            cnt += 1
-        counts[i] = cnt
-
-
-@njit(parallel=True, cache=True)
-def _neighbour_fill(pos, nb, n, cell, begin_b, begin_f, ncx, ncy, ncz, srange, radius2, offsets, out):
-    for i in prange(n):
-        x0, x1, y0, y1, z0, z1 = cell_search_box(cell[i], ncx, ncy, ncz, srange)
-        k = offsets[i]
-        for part in range(2):
-            begin = begin_b if part == 0 else begin_f
-            for zz in range(z0, z1 + 1):
-                for yy in range(y0, y1 + 1):
-                    row = ncx * (yy + ncy * zz)
-                    for j in range(begin[row + x0], begin[row + x1 + 1]):
-                        dx = pos[i, 0] - pos[j, 0]
-                        dy = pos[i, 1] - pos[j, 1]
-                        dz = pos[i, 2] - pos[j, 2]
-                        rr2 = dx * dx + dy * dy + dz * dz
-                        if rr2 <= radius2 and j != i:
-                            out[k] = j
+                            if fill:
+                                out[k] = j
                             k += 1
+        if not fill:
+            out[i] = k
 
 
 class CellList:
@@ -275,8 +260,8 @@ class CellList:
         self._check_radius(radius)
         g = self.grid
         counts = np.zeros(self.n, np.int64)
-        _neighbour_counts(pos, self.nb, self.n, self.cell, self.begin_b, self.begin_f, g.shape[0], g.shape[1],
-                          g.shape[2], g.search_range, radius * radius, counts)
+        _neighbour_scan(pos, self.nb, self.n, self.cell, self.begin_b, self.begin_f, g.shape[0], g.shape[1],
+                        g.shape[2], g.search_range, radius * radius, False, counts, counts)
         return counts
 
     def _check_radius(self, radius: float) -> None:
@@ -298,11 +283,11 @@ class CellList:
         counts = np.zeros(self.n, np.int64)
         args = (pos, self.nb, self.n, self.cell, self.begin_b, self.begin_f, g.shape[0], g.shape[1],
                 g.shape[2], g.search_range, radius * radius)
-        _neighbour_counts(*args, counts)
+        _neighbour_scan(*args, False, counts, counts)
         offsets = np.zeros(self.n + 1, np.int64)
         np.cumsum(counts, out=offsets[1:])
         out = np.empty(offsets[-1], np.int64)
-        _neighbour_fill(*args, offsets, out)
+        _neighbour_scan(*args, True, offsets, out)
         return offsets, out
 
 

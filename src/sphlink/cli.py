@@ -54,7 +54,29 @@ def check(case: Path) -> None:
 
     c = load_case(case)
     p = generate(c)
+    chrono_warnings: list[str] = []
+    if c.chrono is not None:
+        from sphlink.case.chrono import check_chrono_against_particles
+
+        chrono_warnings = check_chrono_against_particles(c, p)
     click.echo(format_summary(case_summary(c, p)))
+    for w in chrono_warnings:
+        click.echo(f"Warning: {w}")
+    if c.chrono is not None:
+        click.echo(_chrono_block(c, p))
+
+
+def _chrono_block(c: Any, p: Any) -> str:
+    """The "Chrono Objects configuration:" block of ``check`` (engine: MuJoCo when installed)."""
+    from sphlink.case.chrono_summary import bodies_info_from, chrono_configuration_block
+
+    try:
+        import mujoco
+
+        version = f"v{mujoco.__version__}"
+    except ImportError:
+        version = "not installed"
+    return chrono_configuration_block(c.chrono, bodies_info_from(c, p), "MuJoCo", version)
 
 
 @cli.command()
@@ -114,19 +136,32 @@ def gencase(case: Path, outdir: Path) -> None:
 @click.option("--dp", type=float, default=None, help="override the particle spacing of the case [m]")
 @click.option("--cell-mode", type=click.Choice(["full", "half"]), default="full", show_default=True,
               help="neighbour cells of 2h (full, least memory) or h (half, faster in 3D)")
+@click.option("--engine", type=click.Choice(["auto", "rigid", "mujoco"]), default="auto", show_default=True,
+              help="multibody engine (auto: MuJoCo for cases with a <chrono> block, else the built-in rigid one)")
+@click.option("--floating-density", type=click.Choice(["extrapolated", "continuity"]), default="extrapolated",
+              show_default=True, help="floating particles' density: extrapolated from the fluid (right buoyancy) "
+              "or DualSPHysics' continuity equation")
 @click.option("--no-progress", is_flag=True, help="no progress bar")
 @_user_errors
 def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
-        dp: float | None, cell_mode: str, no_progress: bool) -> None:
+        dp: float | None, cell_mode: str, engine: str, floating_density: str, no_progress: bool) -> None:
     """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
     from sphlink.case import load_case
     from sphlink.run import Simulation
 
     c = load_case(case, dp=dp)
     out = outdir if outdir is not None else Path(f"{c.name}_out")
-    sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode)
+    from sphlink.sph.config import FloatingDensity
+
+    sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, engine=engine,
+                     floating_density=int(FloatingDensity[floating_density.upper()]))
     click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
                f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
+    for w in sim.warnings:
+        click.echo(f"Warning: {w}")
+    text = sim.configuration_text()
+    if text:
+        click.echo(text)
     try:
         summary = sim.run(progress=not no_progress)
     except SimulationError:

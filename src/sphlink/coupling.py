@@ -87,7 +87,11 @@ class FloatingCoupling:
         self.ext_force = np.zeros((self.n, 3))
         self.ext_torque = np.zeros((self.n, 3))
         self._trial: BodyStates | None = None
-        self.engine_time = 0.0
+        self.engine_time = 0.0  #: seconds spent in the engine's advance
+        self.coupling_time = 0.0  #: seconds spent in the coupling itself (force sums, placement, callbacks)
+        #: called after every engine advance as ``recorder(solver, stage, dt, loads, states)`` (outputs)
+        self.recorder: Callable[..., None] | None = None
+        self._scaled = [b.force_scale is not None for b in bodies]
 
     def body_of(self, mk: np.ndarray) -> np.ndarray:
         """Body index of each particle (−1 for particles of no body)."""
@@ -114,6 +118,8 @@ class FloatingCoupling:
     def __call__(self, solver, dt: float, stage: str) -> None:
         import time as _time
 
+        t_start = _time.perf_counter()
+        engine_before = self.engine_time
         st = solver.state
         body_of = self.body_of(st.mk)
         committed = self.engine.state()
@@ -124,9 +130,22 @@ class FloatingCoupling:
         self.fluid_force, self.fluid_torque = ff, tf
         loads = BodyLoads(force=ff + self.ext_force + self.mass[:, None] * self.gravity[None, :],
                           torque=tf + self.ext_torque)
+        self.last_loads = BodyLoads(loads.force.copy(), loads.torque.copy())  #: before <scaleforce>
+        if any(self._scaled):  # <scaleforce>: factors on each component of the total linear force
+            for i, b in enumerate(self.system.floating):
+                if self._scaled[i]:
+                    loads.force[i] *= series_value(b.force_scale, solver.time)
         t0 = _time.perf_counter()
         new = self.engine.advance(solver.time, dt, loads, commit=stage != "predictor")
         self.engine_time += _time.perf_counter() - t0
         self._trial = new if stage == "predictor" else None
         rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(self.n, 3, 3)
-        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega)
+        # body accelerations over this stage: the extrapolated floating density uses them (sphlink.sph.boundary)
+        acc = (new.vel - committed.vel) / dt
+        alpha = (new.omega - committed.omega) / dt
+        ace = getattr(solver, "wall_ace", None)
+        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega,
+                    acc, alpha, ace if ace is not None and ace.shape[0] == st.n else None)
+        if self.recorder is not None:
+            self.recorder(solver, stage, dt, self.last_loads, new)
+        self.coupling_time += (_time.perf_counter() - t_start) - (self.engine_time - engine_before)

@@ -100,6 +100,31 @@ def _param_for(message: str) -> str:
     return m.group(1) if m else ""
 
 
+ENGINES = ("auto", "rigid", "mujoco")
+
+
+def make_engine(engine: Any, system: MultibodySystem) -> Any:
+    """The multibody engine: an engine object as given, or by name (``auto``: MuJoCo when the case has a
+    ``<chrono>`` block or links, else the built-in rigid engine)."""
+    if engine is not None and not isinstance(engine, str):
+        return engine
+    name = engine or "auto"
+    if name not in ENGINES:
+        raise ValueError(f"engine {name!r} is not one of {', '.join(ENGINES)}")
+    if name == "auto":
+        name = "mujoco" if (system.links or "chrono" in system.extra) else "rigid"
+    if name == "rigid":
+        if system.links:
+            raise CaseError(f"the built-in rigid engine has no links; the case has {len(system.links)} "
+                            "(use the MuJoCo engine)")
+        from sphlink.multibody.rigid import RigidEngine
+
+        return RigidEngine()
+    from sphlink.multibody.mujoco import MujocoEngine
+
+    return MujocoEngine()
+
+
 @dataclass
 class RunSummary:
     """What a run did."""
@@ -119,7 +144,7 @@ class RunSummary:
 
 
 _CSV_FIELDS = ["part", "time", "steps", "dt_min", "dt_mean", "particles", "particles_out", "wall_time",
-               "t_neighbours", "t_interaction", "t_integration", "t_other", "t_engine", "t_output"]
+               "t_neighbours", "t_interaction", "t_integration", "t_other", "t_engine", "t_coupling", "t_output"]
 
 
 class Simulation:
@@ -140,13 +165,15 @@ class Simulation:
         from sphlink.sph.solver import ParticleState, Solver
 
         self.case = case if isinstance(case, Case) else load_case(case, dp=dp)
+        self.warnings: list[str] = list(self.case.warnings)
         if threads is not None:
             import numba
 
             numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
         self.particles = generate(self.case)
-        if self.particles.count(FLUID) == 0:
-            raise CaseError("the case has no fluid particles: nothing for the SPH solver to do", file=self.case.path)
+        if self.particles.count(FLUID) == 0 and not self.particles.floatings:
+            raise CaseError("the case has no fluid particles and no floating body: nothing to simulate",
+                            file=self.case.path)
         self.config = sph_config(self.case, self.particles, **overrides)
         p = self.particles
         self.state = ParticleState(pos=np.array(p.pos, dtype=np.float64), vel=np.array(p.vel, dtype=np.float32),
@@ -155,14 +182,22 @@ class Simulation:
                                    mass=p.mass())
         self.motion = CaseMotion(self.case) if self.case.motion else None
         self.coupling: FloatingCoupling | None = None
+        self.chrono_outputs = None
         if p.floatings:
-            from sphlink.multibody.rigid import RigidEngine
+            chrono = getattr(self.case, "chrono", None)
+            if chrono is not None:
+                from sphlink.case.chrono import check_chrono_against_particles
 
+                self.warnings.extend(check_chrono_against_particles(self.case, p))
             self.system = MultibodySystem.from_case(self.case, p)
-            self.coupling = FloatingCoupling(self.system, engine if engine is not None else RigidEngine(), p.pos,
-                                             p.idp, p.mk, callback=callback)
-        self.solver = Solver(self.config, self.state, motion=self.motion,
-                             floating_update=self.coupling)
+            self.coupling = FloatingCoupling(self.system, make_engine(engine, self.system), p.pos, p.idp, p.mk,
+                                             callback=callback)
+        if p.count(FLUID) == 0:  # bodies in air: the multibody engine alone (sphlink.mechanics)
+            from sphlink.mechanics import MechanicsSolver
+
+            self.solver = MechanicsSolver(self.config, self.state, self.coupling)
+        else:
+            self.solver = Solver(self.config, self.state, motion=self.motion, floating_update=self.coupling)
         self.tmax = float(self.case.parameters["TimeMax"] if tmax is None else tmax)
         self.tout = float(self.case.parameters["TimeOut"] if tout is None else tout)
         if not self.tout > 0:
@@ -198,6 +233,7 @@ class Simulation:
             write_pvd(self.outdir / f"{self.case.name}.pvd", self._pvd)
         if self.coupling is not None:
             self._write_bodies(part)
+            self._write_springs(part)
         self.t_output += time.perf_counter() - t0
         timers = self.solver.timers
         self._rows.append({
@@ -206,7 +242,9 @@ class Simulation:
             "wall_time": time.perf_counter() - wall0, "t_neighbours": timers.get("neighbours", 0.0),
             "t_interaction": timers.get("interaction", 0.0), "t_integration": timers.get("integration", 0.0),
             "t_other": timers.get("other", 0.0),
-            "t_engine": self.coupling.engine_time if self.coupling is not None else 0.0, "t_output": self.t_output})
+            "t_engine": self.coupling.engine_time if self.coupling is not None else 0.0,
+            "t_coupling": self.coupling.coupling_time if self.coupling is not None else 0.0,
+            "t_output": self.t_output})
         if self.outdir is not None:
             buf = io.StringIO()
             w = csv.DictWriter(buf, fieldnames=_CSV_FIELDS, lineterminator="\n")
@@ -252,6 +290,58 @@ class Simulation:
         self._pvd_bodies.append((t, name))
         write_pvd(self.outdir / f"{self.case.name}_bodies.pvd", self._pvd_bodies)
 
+    def configuration_text(self) -> str:
+        """The multibody configuration: the engine's summary and, for ``<chrono>`` cases, DualSPHysics' console
+        block (coupling.md §5.5) with this engine's name and version."""
+        if self.coupling is None:
+            return ""
+        eng = self.coupling.engine
+        text = eng.summary()
+        chrono = getattr(self.case, "chrono", None)
+        if chrono is not None:
+            from sphlink.case.chrono_summary import bodies_info_from, chrono_configuration_block
+
+            text += "\n" + chrono_configuration_block(chrono, bodies_info_from(self.case, self.particles),
+                                                      getattr(eng, "name", "?"), getattr(eng, "version", "?"))
+        return text
+
+    def _chrono_setup(self) -> None:
+        """``<chrono>`` outputs: CSV recorder, ``CfgChrono_Scheme.vtk``, console configuration block."""
+        chrono = getattr(self.case, "chrono", None)
+        if chrono is None or self.coupling is None:
+            return
+        eng = self.coupling.engine
+        if self.outdir is None:
+            return
+        from sphlink.io.chrono_csv import ChronoOutputs
+        from sphlink.io.chrono_vtk import write_chrono_scheme
+
+        self.chrono_outputs = ChronoOutputs(self.outdir, self.system, chrono, eng)
+        if self.chrono_outputs.enabled:
+            self.coupling.recorder = self.chrono_outputs
+        centers = {b.name: b.center for b in self.system.bodies}
+        mks = {b.name: b.mk for b in self.system.bodies}
+        write_chrono_scheme(self.outdir / "CfgChrono_Scheme.vtk", chrono, centers, mks, self.particles.constants.dp)
+
+    def _write_springs(self, part: int) -> None:
+        """``SpringVtk/Chrono_Springs_XXXX.vtk`` each output time (springs with ``savevtk nside >= 1``)."""
+        if self.outdir is None or getattr(self.case, "chrono", None) is None:
+            return
+        eng = self.coupling.engine
+        springs = [lk for lk in self.system.links if lk.kind in ("linearspring", "coulombdamping")
+                   and lk.savevtk is not None and lk.savevtk.nside >= 1]
+        if not springs or not hasattr(eng, "link_points"):
+            return
+        from sphlink.io.chrono_vtk import spring_polyline, write_springs_vtk
+
+        ds = self.particles.constants.dp * self.case.chrono.schemescale
+        lines = []
+        for lk in springs:
+            p1, p2 = eng.link_points(lk)
+            lines.append(spring_polyline(p1, p2, lk.rest_length, lk.savevtk, ds))
+        write_springs_vtk(self.outdir / "SpringVtk" / f"Chrono_Springs_{part:04d}.vtk", lines,
+                          [self.system.bodies[lk.body1].mk for lk in springs])
+
     def write_info(self) -> None:
         """``run_info.json``: the constants post-processing (``sphlink measure``) needs."""
         import json
@@ -277,6 +367,7 @@ class Simulation:
         dts: list[float] = []
         if self.outdir is not None:
             self.write_info()
+        self._chrono_setup()
         self.write_output(part, (math.nan, math.nan), wall0)
         next_out = self.tout
         bar = None
@@ -318,6 +409,8 @@ class Simulation:
                     part += 1
                     self.write_output(part, (min(dts), float(np.mean(dts))), wall0)
         finally:
+            if self.chrono_outputs is not None:
+                self.chrono_outputs.close()
             if bar is not None:
                 bar.close()
             if old is not None:

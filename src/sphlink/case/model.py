@@ -7,7 +7,10 @@ Produced by :func:`sphlink.case.load_case`; nothing here depends on lxml.  Units
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from sphlink.case.chrono import ChronoDef
 
 Vec3 = tuple[float, float, float]
 
@@ -271,6 +274,7 @@ class Case:
     special: tuple[SpecialBlock, ...]
     variables: dict[str, float]
     warnings: tuple[str, ...] = ()
+    chrono: ChronoDef | None = None  # the active <special><chrono> block, validated
 
     @property
     def is2d(self) -> bool:

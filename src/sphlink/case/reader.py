@@ -17,7 +17,7 @@ from sphlink.case.sections import (
     read_motion,
     read_properties,
 )
-from sphlink.case.special import read_special
+from sphlink.case.special import read_special_blocks
 from sphlink.case.xmlread import XmlReader
 from sphlink.errors import CaseError
 
@@ -83,7 +83,16 @@ def load_case(path: str | Path, variables: dict[str, float] | None = None, dp: f
         if ch.tag in ("particles", "constants", "vtkout") or (ch.tag == "motion"):
             r.warn(ch, "GenCase output section ignored: sphlink regenerates it from <casedef>")
     parameters, domain = read_parameters(r, r.child(execution, "parameters"))
-    special = read_special(r, r.child(execution, "special"))
+    special, chrono = read_special_blocks(r, r.child(execution, "special"), case_name(path))
+    if parameters["RigidAlgorithm"] == 3:
+        if chrono is None:
+            raise CaseError("Chrono configuration in XML file for defined rigid-algorithm is missing. "
+                            "(RigidAlgorithm=3 needs an active <special><chrono> block)",
+                            file=r.file, line=parameters.lines.get("RigidAlgorithm"), element="parameter")
+        if not chrono.use_collision:
+            line = parameters.lines.get("RigidAlgorithm")
+            r.warnings.append(f"{r.file}:{line}: <parameter>: RigidAlgorithm=3 sets collisions to Chrono, but "
+                              "they are disabled in the <chrono> configuration (see <collision activate=...>)")
     case_floating = [m for f in floatings for m in f.mkbounds]
     for f in floatings:
         for mk in f.mkbounds:
@@ -97,7 +106,7 @@ def load_case(path: str | Path, variables: dict[str, float] | None = None, dp: f
     return Case(path=str(path), name=case_name(path), constants=constants, mkconfig=mkconfig,
                 definition=definition, commands=commands, floatings=floatings, properties=properties,
                 motion=motion, initials=initials, parameters=parameters, simulationdomain=domain,
-                special=special, variables=dict(r.variables), warnings=tuple(r.warnings))
+                special=special, variables=dict(r.variables), warnings=tuple(r.warnings), chrono=chrono)
 
 
 def _at(where: Located | None, message: str) -> CaseError:

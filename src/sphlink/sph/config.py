@@ -71,6 +71,13 @@ class BoundaryMethod(IntEnum):
     MDBC = 2  #: modified DBC (English et al. 2019) -- not supported
 
 
+class FloatingDensity(IntEnum):
+    """How floating particles get their density (sphlink option; DualSPHysics has only ``CONTINUITY``)."""
+
+    CONTINUITY = 1  #: DBC: continuity equation, clamped at rho0 (DualSPHysics; floats ~dp/2 too high)
+    EXTRAPOLATED = 2  #: pressure extrapolated from the fluid (Adami et al. 2012), see sphlink.sph.boundary
+
+
 #: Accepted spellings of ``cell_mode`` (DualSPHysics ``-cellmode:``) and their canonical name.
 CELL_MODES = {"full": "full", "2h": "full", "half": "half", "h": "half"}
 
@@ -134,6 +141,8 @@ class SphConfig:
             enlarged by 0.05*h on each side (DualSPHysics' default). Fluid leaving it is excluded.
         cell_mode: neighbour-search cells of size 2h (``"full"``, ``"2h"``) or h (``"half"``, ``"h"``).
         boundary: :class:`BoundaryMethod`; only DBC (1) is supported.
+        floating_density: :class:`FloatingDensity`; the default extrapolates the fluid pressure onto the floating
+            particles (correct buoyancy), ``CONTINUITY`` reproduces DualSPHysics.
         periodic: periodic axes (x, y, z); periodicity is not supported.
     """
 
@@ -170,6 +179,7 @@ class SphConfig:
     domain_max: tuple[float, float, float] | None = None
     cell_mode: str = "full"
     boundary: int = BoundaryMethod.DBC
+    floating_density: int = FloatingDensity.EXTRAPOLATED
     periodic: tuple[bool, bool, bool] = (False, False, False)
 
     def __post_init__(self) -> None:
@@ -196,6 +206,7 @@ class SphConfig:
         if self.boundary == BoundaryMethod.MDBC:
             raise ValueError("boundary (Boundary)=2: mDBC is not supported; only 1 (DBC) is")
         _check_enum("boundary (Boundary)", self.boundary, BoundaryMethod)
+        _check_enum("floating_density", self.floating_density, FloatingDensity)
         if len(self.periodic) != 3 or any(self.periodic):
             raise ValueError(f"periodic={self.periodic!r}: periodic boundaries (XPeriodicIncY, XYPeriodic, ...) "
                              "are not supported")

@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from sphlink.sph.config import DensityDiffusion, SphConfig, ViscosityKind
+from sphlink.sph.config import DensityDiffusion, FloatingDensity, SphConfig, ViscosityKind
 from sphlink.sph.diffusion import (
     LIGHT_FLOATING_MASS_RATIO,
     SERIES_MAX_ARGUMENT,
@@ -127,7 +127,10 @@ def derive_constants(cfg: SphConfig) -> DerivedConstants:
         h=_F32(h), kernel_size2=_F32(4.0 * h * h), eta2=_F32((ETA_OVER_H * h) ** 2), cs0=_F32(cs0),
         rhop0=_F32(cfg.rhop0), visco=_F32(cfg.visco), visco_bound=_F32(cfg.visco * cfg.visco_bound_factor),
         ddt_kh=_F32(cfg.density_dt_value * 2.0 * h), ddt_gz=_F32(ddt_gz), inv_gamma=_F32(1.0 / cfg.gamma),
-        light_floating_mass=_F32(LIGHT_FLOATING_MASS_RATIO * cfg.massfluid),
+        # With extrapolated floating densities every floating particle carries the fluid-equivalent mass, and
+        # DualSPHysics' "light floating disables DDT" rule (made for DBC floating densities) is off.
+        light_floating_mass=_F32(LIGHT_FLOATING_MASS_RATIO * cfg.massfluid
+                                 if cfg.floating_density == FloatingDensity.CONTINUITY else -1.0),
         spssmag=_F32(spssmag), spsblin=_F32(spsblin),
         almost_zero=_F32(ALMOST_ZERO),
     )

@@ -64,7 +64,7 @@ def body_force_sums(ace: np.ndarray, mass: np.ndarray, pos: np.ndarray, body_of:
 
 
 @njit(parallel=True, cache=True)
-def _place(pos, vel, idp, body_of, r0, first_id, centers, rot, v, w):
+def _place(pos, vel, idp, body_of, r0, first_id, centers, rot, v, w, acc, alpha, ace):
     for i in prange(pos.shape[0]):
         k = body_of[i]
         if k < 0:
@@ -79,15 +79,32 @@ def _place(pos, vel, idp, body_of, r0, first_id, centers, rot, v, w):
         vel[i, 0] = v[k, 0] + w[k, 1] * rz - w[k, 2] * ry
         vel[i, 1] = v[k, 1] + w[k, 2] * rx - w[k, 0] * rz
         vel[i, 2] = v[k, 2] + w[k, 0] * ry - w[k, 1] * rx
+        # rigid-body acceleration a + alpha x r + w x (w x r)
+        wx = w[k, 1] * rz - w[k, 2] * ry
+        wy = w[k, 2] * rx - w[k, 0] * rz
+        wz = w[k, 0] * ry - w[k, 1] * rx
+        ace[i, 0] = acc[k, 0] + alpha[k, 1] * rz - alpha[k, 2] * ry + w[k, 1] * wz - w[k, 2] * wy
+        ace[i, 1] = acc[k, 1] + alpha[k, 2] * rx - alpha[k, 0] * rz + w[k, 2] * wx - w[k, 0] * wz
+        ace[i, 2] = acc[k, 2] + alpha[k, 0] * ry - alpha[k, 1] * rx + w[k, 0] * wy - w[k, 1] * wx
 
 
 def place_rigid(pos: np.ndarray, vel: np.ndarray, idp: np.ndarray, body_of: np.ndarray, r0: np.ndarray,
-                first_id: int, centers: np.ndarray, rotations: np.ndarray, v: np.ndarray, w: np.ndarray) -> None:
+                first_id: int, centers: np.ndarray, rotations: np.ndarray, v: np.ndarray, w: np.ndarray,
+                acc: np.ndarray | None = None, alpha: np.ndarray | None = None,
+                ace: np.ndarray | None = None) -> None:
     """Overwrite positions (float64) and velocities (float32) of floating particles in place.
 
     ``r0[idp − first_id]`` is each floating particle's offset from its body centre at t = 0 (m);
     ``rotations`` (B,3,3) map body offsets to the world; ``v``, ``w`` (B,3) linear/angular velocities.
+    With ``ace`` (n,3) float32, each floating particle's rigid-body acceleration ``acc + alpha×r + w×(w×r)``
+    is written into it (``acc``, ``alpha`` (B,3): linear [m/s²] and angular [rad/s²] body accelerations).
     """
+    nbody = np.asarray(v).reshape(-1, 3).shape[0]
+    zeros = np.zeros((nbody, 3))
+    acc = zeros if acc is None else np.ascontiguousarray(acc, dtype=np.float64)
+    alpha = zeros if alpha is None else np.ascontiguousarray(alpha, dtype=np.float64)
+    if ace is None:
+        ace = np.zeros((pos.shape[0], 3), np.float32)
     _place(pos, vel, idp.astype(np.int64), body_of.astype(np.int32), r0, np.int64(first_id),
            np.ascontiguousarray(centers, dtype=np.float64), np.ascontiguousarray(rotations, dtype=np.float64),
-           np.ascontiguousarray(v, dtype=np.float64), np.ascontiguousarray(w, dtype=np.float64))
+           np.ascontiguousarray(v, dtype=np.float64), np.ascontiguousarray(w, dtype=np.float64), acc, alpha, ace)

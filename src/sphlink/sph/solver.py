@@ -46,8 +46,9 @@ from numba import prange
 
 from sphlink.errors import SimulationError
 from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
+from sphlink.sph.boundary import extrapolate_floating_density
 from sphlink.sph.cells import CellList, permute_1d, permute_2d
-from sphlink.sph.config import ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
+from sphlink.sph.config import FloatingDensity, ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
 from sphlink.sph.constants import DOMAIN_MARGIN_H, DerivedConstants, derive_constants
 from sphlink.sph.integrators import (
     OUT_MOVE,
@@ -277,6 +278,16 @@ class Solver:
         self.n_fluid0 = int(np.count_nonzero(st.ptype == ParticleKind.FLUID))
         self.with_floating = bool(np.any(st.ptype == ParticleKind.FLOATING))
         self.has_moving = bool(np.any(st.ptype == ParticleKind.MOVING))
+        self.extrapolate_floating = self.with_floating and cfg.floating_density == FloatingDensity.EXTRAPOLATED
+        if self.extrapolate_floating:
+            # The fluid sees a floating particle as the lattice volume dp^dim it stands for: its SPH (interaction)
+            # mass is the fluid-equivalent rho0 dp^dim, whatever the body's density (the body's own mass and
+            # inertia live in the multibody engine). DualSPHysics uses masspart here, so a light body's particles
+            # look to the fluid like half-volume particles and its DBC density has to grow to keep the fluid out.
+            st.mass[st.ptype == ParticleKind.FLOATING] = np.float32(cfg.massfluid)
+        #: rigid-body acceleration of each particle [m/s^2], written by the floating hook (0 for other particles);
+        #: the extrapolated floating density uses it (sphlink.sph.boundary).
+        self.wall_ace = np.zeros((n, 3), np.float32)
         verlet = cfg.step_algorithm == StepAlgorithm.VERLET
         if verlet:
             st.vel_m1 = given.get("vel_m1", st.vel.copy())
@@ -467,6 +478,12 @@ class Solver:
             if self._tau_t.shape[1] != n:
                 self._tau_t = np.zeros((6, n), np.float32)
             self._tau_t[...] = st.tau.T
+        if self.extrapolate_floating:
+            g = self._cells.grid
+            extrapolate_floating_density(self.nb, n, st.pos, st.rho, st.ptype, self.wall_ace, self._cells.cell[:n],
+                                         self._cells.begin_f, g.shape[0], g.shape[1], g.shape[2], g.search_range,
+                                         int(cfg.kernel), self.constants.kernel, np.asarray(self.constants.gravity),
+                                         float(cfg.rhop0), float(cfg.b), float(cfg.gamma))
         prepare_interaction.for_size(n)(st.pos, st.vel, st.rho, n, float(cfg.rhop0), float(cfg.b), self._gamma,
                             self._x, self._y, self._z, self._vx, self._vy, self._vz, self._press)
         self._interact_fn(*self._interaction_args())
@@ -659,6 +676,8 @@ class Solver:
         for name in names_1d:
             arr = getattr(st, name)
             setattr(st, name, self._permuted(arr, perm, m))
+        if self.with_floating:
+            self.wall_ace = self._permuted(self.wall_ace, perm, m)
         if symplectic_pre:
             for name in ("_pos_pre", "_vel_pre", "_rho_pre"):
                 setattr(self, name, self._permuted(getattr(self, name), perm, m))

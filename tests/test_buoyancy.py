@@ -1,0 +1,118 @@
+"""Buoyancy of floating bodies (Archimedes): a box of density 500 kg/m^3 settles with draft = half its height.
+
+The height is that of the body's particle volumes, H = n_z·dp (each particle stands for a dp-cube), which is
+also what sets its mass (rhopbody·N·dp^dim). The box is released with its bottom at the still-water level
+and heaves; its equilibrium centre is the constant of a damped-oscillation fit of z_c(t), and the water level
+is the mean, over the last two seconds, of the top fluid particle (+dp/2) of the columns far from the body.
+
+Tolerances from the issue: 2 % in 2-D, 3 % in 3-D. Measured (sphlink 0.1, extrapolated floating density):
+2-D dp = 0.02 m (H/dp = 11): -1.4 %; DualSPHysics' continuity density (FloatingDensity.CONTINUITY) gives -8 %.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import curve_fit
+
+from sphlink.run import Simulation
+from sphlink.sph.config import FloatingDensity
+
+ROOT = Path(__file__).resolve().parents[1]
+CASE2D = ROOT / "examples" / "floating2d" / "CaseFloatingBox2D_Def.xml"
+CASE3D = ROOT / "examples" / "floating3d" / "CaseFloatingBox3D_Def.xml"
+HEAVE_ONLY = '<translationDOF x="0" y="0" z="1" /><rotationDOF x="0" y="0" z="0" />'
+
+
+def heave_only_2d(tmp_path: Path) -> Path:
+    text = CASE2D.read_text().replace('<floating mkbound="1" rhopbody="500" />',
+                                      f'<floating mkbound="1" rhopbody="500">{HEAVE_ONLY}</floating>')
+    p = tmp_path / "CaseHeave2D_Def.xml"
+    p.write_text(text)
+    return p
+
+
+def far_water_level(sim: Simulation, centre: np.ndarray, dist: float) -> float:
+    """Median over the columns farther than ``dist`` from the body of the top fluid particle, + dp/2."""
+    st = sim.solver.state
+    dp = sim.config.dp
+    fl = st.ptype == 3
+    far = fl & (np.max(np.abs(st.pos[:, :2] - centre[:2]), axis=1) > dist)
+    keys = np.round(st.pos[far, :2] / dp).astype(np.int64)
+    _, inv = np.unique(keys, axis=0, return_inverse=True)
+    top = np.full(inv.max() + 1, -np.inf)
+    np.maximum.at(top, inv.ravel(), st.pos[far, 2])
+    return float(np.median(top)) + dp / 2
+
+
+def settle(sim: Simulation, t_end: float, dist: float) -> tuple[float, float, float]:
+    """Run; return (equilibrium centre z, water level, body height H = n_z dp)."""
+    st = sim.solver.state
+    zb = st.pos[st.ptype == 2, 2]
+    dp = sim.config.dp
+    height = (round((zb.max() - zb.min()) / dp) + 1) * dp
+    rec = []
+    while sim.solver.time < t_end:
+        sim.solver.step()
+        if sim.solver.nstep % 50 == 0:
+            c = sim.bodies.center[0]
+            rec.append((sim.solver.time, c[2], far_water_level(sim, c, dist)))
+    t, z, s = np.array(rec).T
+
+    def damped(t, c, a, lam, w, ph):
+        return c + a * np.exp(-lam * t) * np.cos(w * t + ph)
+
+    m = t > 0.3
+    w0 = 2 * np.pi / (2 * np.pi * np.sqrt(height / 9.81))  # rough heave frequency
+    popt, _ = curve_fit(damped, t[m], z[m], p0=[z[m].mean(), z[m].max() - z[m].mean(), 0.5, w0, 0.0], maxfev=20000)
+    return float(popt[0]), float(s[t > t_end - 2.0].mean()), height
+
+
+def draft_error(z_eq: float, level: float, height: float) -> float:
+    return (level - (z_eq - height / 2)) / (height / 2) - 1.0
+
+
+def test_floating_particles_carry_the_hydrostatic_pressure(tmp_path):
+    """With the extrapolated density the body's wetted particles have the pressure of the water around them
+    (DualSPHysics' continuity density ratchets it up to several times that)."""
+    sim = Simulation(heave_only_2d(tmp_path), None, tmax=0.3)
+    while sim.solver.time < 0.3:
+        sim.solver.step()
+    st = sim.solver.state
+    c = sim.config
+    fl = st.ptype == 2
+    level = far_water_level(sim, sim.bodies.center[0], 0.35)
+    depth = level - st.pos[fl, 2]
+    wet = depth > 2 * c.dp
+    p = c.b * ((st.rho[fl][wet] / c.rhop0) ** c.gamma - 1)
+    ratio = p / (c.rhop0 * 9.81 * depth[wet])
+    assert wet.sum() >= 20
+    assert np.median(ratio) == pytest.approx(1.0, abs=0.15)
+
+
+def test_continuity_mode_is_dualsphysics_masspart(tmp_path):
+    sim = Simulation(heave_only_2d(tmp_path), None, floating_density=int(FloatingDensity.CONTINUITY))
+    st = sim.solver.state
+    masspart = sim.particles.floatings[0].masspart
+    np.testing.assert_allclose(st.mass[st.ptype == 2], masspart, rtol=1e-6)
+    sim2 = Simulation(heave_only_2d(tmp_path), None)
+    st2 = sim2.solver.state
+    np.testing.assert_allclose(st2.mass[st2.ptype == 2], sim2.config.massfluid, rtol=1e-6)
+
+
+@pytest.mark.slow
+def test_buoyancy_2d_box_draft_half_height(tmp_path):
+    sim = Simulation(heave_only_2d(tmp_path), None)
+    z_eq, level, height = settle(sim, 5.0, 0.35)
+    err = draft_error(z_eq, level, height)
+    assert abs(err) < 0.02, f"draft error {err:+.2%}"
+
+
+@pytest.mark.slow
+def test_buoyancy_3d_box_draft_half_height():
+    sim = Simulation(CASE3D, None)
+    z_eq, level, height = settle(sim, 3.0, 0.3)
+    err = draft_error(z_eq, level, height)
+    assert abs(err) < 0.03, f"draft error {err:+.2%}"

@@ -18,7 +18,7 @@ import click
 import numpy as np
 
 from sphlink import __version__
-from sphlink.errors import CaseError, SimulationError
+from sphlink.errors import CaseError, DeviceError, SimulationError
 
 __all__ = ["main"]
 
@@ -34,6 +34,9 @@ def _user_errors(fn: Callable[..., Any]) -> Callable[..., Any]:
         except SimulationError as exc:
             click.echo(f"simulation stopped: {exc}", err=True)
             sys.exit(3)
+        except DeviceError as exc:
+            click.echo(str(exc), err=True)
+            sys.exit(2)
 
     return wrapper
 
@@ -114,17 +117,19 @@ def gencase(case: Path, outdir: Path) -> None:
 @click.option("--dp", type=float, default=None, help="override the particle spacing of the case [m]")
 @click.option("--cell-mode", type=click.Choice(["full", "half"]), default="full", show_default=True,
               help="neighbour cells of 2h (full, least memory) or h (half, faster in 3D)")
+@click.option("--device", type=click.Choice(["cpu", "gpu"]), default="cpu", show_default=True,
+              help="run the fluid step on the CPU (Numba) or on an NVIDIA GPU (numba-cuda: pip install sphlink[gpu])")
 @click.option("--no-progress", is_flag=True, help="no progress bar")
 @_user_errors
 def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
-        dp: float | None, cell_mode: str, no_progress: bool) -> None:
+        dp: float | None, cell_mode: str, device: str, no_progress: bool) -> None:
     """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
     from sphlink.case import load_case
     from sphlink.run import Simulation
 
     c = load_case(case, dp=dp)
     out = outdir if outdir is not None else Path(f"{c.name}_out")
-    sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode)
+    sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, device=device)
     click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
                f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
     try:

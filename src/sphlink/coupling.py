@@ -112,21 +112,32 @@ class FloatingCoupling:
             self.callback(ctx)
 
     def __call__(self, solver, dt: float, stage: str) -> None:
-        import time as _time
-
         st = solver.state
         body_of = self.body_of(st.mk)
+        new = self.advance_bodies(solver.time, dt, stage,
+                                  lambda centers: body_force_sums(solver.ace, st.mass, st.pos, body_of, centers))
+        rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(self.n, 3, 3)
+        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega)
+
+    def advance_bodies(self, time: float, dt: float, stage: str,
+                       force_sums: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]) -> BodyStates:
+        """Advance the bodies over one hook stage and return their new states (the particles are not moved).
+
+        ``force_sums(centers)`` returns the fluid force (B,3) [N] and torque (B,3) [N m] about ``centers``
+        (B,3) [m]; the CPU hook sums on the host, the GPU solver on the device.
+        """
+        import time as _time
+
         committed = self.engine.state()
         if stage in ("verlet", "predictor"):
-            self._external(solver.time, dt if stage == "verlet" else 2 * dt, committed)
+            self._external(time, dt if stage == "verlet" else 2 * dt, committed)
         ref = self._trial if (stage == "corrector" and self._trial is not None) else committed
-        ff, tf = body_force_sums(solver.ace, st.mass, st.pos, body_of, ref.center)
+        ff, tf = force_sums(ref.center)
         self.fluid_force, self.fluid_torque = ff, tf
         loads = BodyLoads(force=ff + self.ext_force + self.mass[:, None] * self.gravity[None, :],
                           torque=tf + self.ext_torque)
         t0 = _time.perf_counter()
-        new = self.engine.advance(solver.time, dt, loads, commit=stage != "predictor")
+        new = self.engine.advance(time, dt, loads, commit=stage != "predictor")
         self.engine_time += _time.perf_counter() - t0
         self._trial = new if stage == "predictor" else None
-        rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(self.n, 3, 3)
-        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega)
+        return new

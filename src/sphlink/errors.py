@@ -33,3 +33,10 @@ class SimulationError(RuntimeError):
 
     The message names the step, the simulated time and the quantity that went wrong.
     """
+
+
+class DeviceError(RuntimeError):
+    """The requested compute device cannot be used (no CUDA driver or GPU, numba-cuda not installed).
+
+    The message says what is missing and how to get it; the CLI prints it as one line and exits with code 2.
+    """

@@ -122,6 +122,10 @@ _CSV_FIELDS = ["part", "time", "steps", "dt_min", "dt_mean", "particles", "parti
                "t_neighbours", "t_interaction", "t_integration", "t_other", "t_engine", "t_output"]
 
 
+#: Values of ``Simulation(device=...)`` and ``sphlink run --device``.
+DEVICES = ("cpu", "gpu")
+
+
 class Simulation:
     """A case ready to run: particles generated, solver configured, outputs planned.
 
@@ -131,13 +135,22 @@ class Simulation:
         tmax: simulated time [s] (default: the case's ``TimeMax``).
         tout: output interval [s] (default: the case's ``TimeOut``).
         threads: Numba threads (default: all cores).
+        device: ``"cpu"`` (Numba, default) or ``"gpu"`` (numba-cuda; :class:`~sphlink.errors.DeviceError` when
+            no CUDA device or driver is found).
         **overrides: fields of :class:`~sphlink.sph.config.SphConfig` to override (e.g. ``dt_fixed``).
     """
 
     def __init__(self, case: Case | str | Path, outdir: str | Path | None = None, *, tmax: float | None = None,
                  tout: float | None = None, threads: int | None = None, dp: float | None = None,
-                 engine: Any = None, callback: Any = None, **overrides: Any) -> None:
+                 engine: Any = None, callback: Any = None, device: str = "cpu", **overrides: Any) -> None:
         from sphlink.sph.solver import ParticleState, Solver
+
+        if device not in DEVICES:
+            raise ValueError(f"device={device!r} is not valid; allowed values: {', '.join(DEVICES)}")
+        if device == "gpu":
+            from sphlink.sph.gpu._device import require_cuda
+
+            require_cuda()  # fail before generating the particles
 
         self.case = case if isinstance(case, Case) else load_case(case, dp=dp)
         if threads is not None:
@@ -161,8 +174,14 @@ class Simulation:
             self.system = MultibodySystem.from_case(self.case, p)
             self.coupling = FloatingCoupling(self.system, engine if engine is not None else RigidEngine(), p.pos,
                                              p.idp, p.mk, callback=callback)
-        self.solver = Solver(self.config, self.state, motion=self.motion,
-                             floating_update=self.coupling)
+        self.device = device
+        if device == "gpu":
+            from sphlink.sph.gpu import GpuSolver
+
+            self.solver = GpuSolver(self.config, self.state, motion=self.motion, floating_update=self.coupling)
+        else:
+            self.solver = Solver(self.config, self.state, motion=self.motion,
+                                 floating_update=self.coupling)
         self.tmax = float(self.case.parameters["TimeMax"] if tmax is None else tmax)
         self.tout = float(self.case.parameters["TimeOut"] if tout is None else tout)
         if not self.tout > 0:

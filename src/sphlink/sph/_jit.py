@@ -13,6 +13,13 @@
 - :func:`dual_kernel`: compile a light O(n) kernel twice, parallel and serial, and pick by problem size, as
   DualSPHysics' ``OMP_LIMIT_*`` thresholds: below them a parallel region costs more than it saves, and on a
   busy machine each region can wait milliseconds for a descheduled thread.
+- :func:`python_twin`: the plain-Python version of an ``@njit`` helper, for Numba's CUDA simulator.
+
+One definition, two targets. Each per-pair or per-particle helper is written once, as an ``@njit`` function.
+The CPU kernels call it compiled for the CPU; the CUDA kernels (:mod:`sphlink.sph.gpu.kernels`) call the same
+dispatcher, which numba-cuda compiles for the device. The CUDA simulator runs kernels as Python and passes
+simulated device arrays, which a CPU-compiled function cannot take, so there the kernels call
+:func:`python_twin` of the helper: the same code object, with the helpers it calls replaced by their twins.
 """
 
 from __future__ import annotations
@@ -24,6 +31,7 @@ from typing import Any
 import numba
 from llvmlite import ir
 from numba import njit, types
+from numba.core.dispatcher import Dispatcher
 from numba.extending import intrinsic
 
 #: Fast-math flags of the hot loops (``fastmath=True`` without ``nnan``/``ninf``).
@@ -43,6 +51,46 @@ def fmax32(typingctx, a, b):  # noqa: ARG001 - numba intrinsic signature
         return builder.call(fn, args, fastmath=("nnan", "nsz"))
 
     return sig, codegen
+
+
+def _py_fmax32(a, b):
+    """Python twin of :func:`fmax32`."""
+    return a if a >= b else b
+
+
+#: Python twins of the intrinsics (which have no Python body), by intrinsic.
+_INTRINSIC_TWINS: dict[int, Callable[..., Any]] = {id(fmax32): _py_fmax32}
+_TWINS: dict[int, tuple[Callable[..., Any], Callable[..., Any]]] = {}
+_TWIN_GLOBALS: dict[int, dict[str, Any]] = {}
+
+
+def _twin_value(value: Any) -> Any:
+    if isinstance(value, Dispatcher):
+        return python_twin(value)
+    return _INTRINSIC_TWINS.get(id(value), value)
+
+
+def python_twin(fn: Any) -> Callable[..., Any]:
+    """Plain-Python version of ``fn`` (an ``@njit`` dispatcher or a Python function, e.g. a closure) whose
+    calls to other ``@njit`` helpers and intrinsics go to their Python twins, recursively.
+
+    Used by the GPU kernels under Numba's CUDA simulator; the code object is the helper's own, so the
+    formula is not repeated.
+    """
+    py = getattr(fn, "py_func", fn)
+    cached = _TWINS.get(id(py))
+    if cached is not None and cached[0] is py:
+        return cached[1]
+    module_globals = py.__globals__
+    g = _TWIN_GLOBALS.setdefault(id(module_globals), dict(module_globals))
+    twin = _pytypes.FunctionType(py.__code__, g, py.__name__, py.__defaults__, py.__closure__)
+    _TWINS[id(py)] = (py, twin)  # keeps py alive, so its id is not reused
+    for name in py.__code__.co_names:
+        if name in module_globals:
+            value = module_globals[name]
+            if name not in g or isinstance(value, Dispatcher) or id(value) in _INTRINSIC_TWINS:
+                g[name] = _twin_value(value)
+    return twin
 
 
 def specialise(dispatcher: Any, args: Sequence[Any], literal_positions: Sequence[int]) -> Callable[..., Any]:

@@ -117,18 +117,24 @@ def bounding_box(pos, n):
     return out_lo, out_hi
 
 
+@njit(inline="always")
+def cell_of(pos, i, origin, inv, ncx, ncy, ncz):
+    """Linear cell id of particle ``i`` of ``pos`` (n,3) [m]; ``inv`` = 1/cell_size [1/m]; clamped to the grid."""
+    cx = int((pos[i, 0] - origin[0]) * inv)
+    cy = int((pos[i, 1] - origin[1]) * inv)
+    cz = int((pos[i, 2] - origin[2]) * inv)
+    cx = min(max(cx, 0), ncx - 1)
+    cy = min(max(cy, 0), ncy - 1)
+    cz = min(max(cz, 0), ncz - 1)
+    return cx + ncx * (cy + ncy * cz)
+
+
 @dual_kernel(PARALLEL_MIN_COPY)
 def compute_cells(pos, start, stop, origin, cell_size, ncx, ncy, ncz, cell):
     """Linear cell id of particles ``[start, stop)`` into ``cell`` (int64); positions must be inside the grid."""
     inv = 1.0 / cell_size
     for i in prange(start, stop):
-        cx = int((pos[i, 0] - origin[0]) * inv)
-        cy = int((pos[i, 1] - origin[1]) * inv)
-        cz = int((pos[i, 2] - origin[2]) * inv)
-        cx = min(max(cx, 0), ncx - 1)
-        cy = min(max(cy, 0), ncy - 1)
-        cz = min(max(cz, 0), ncz - 1)
-        cell[i] = cx + ncx * (cy + ncy * cz)
+        cell[i] = cell_of(pos, i, origin, inv, ncx, ncy, ncz)
 
 
 @njit(cache=True)

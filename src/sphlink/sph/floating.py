@@ -16,7 +16,39 @@ import numba
 import numpy as np
 from numba import njit, prange
 
-__all__ = ["body_force_sums", "place_rigid"]
+__all__ = ["body_force_sums", "place_rigid", "add_particle_wrench", "place_particle"]
+
+
+@njit(inline="always")
+def add_particle_wrench(part, c, k, i, ace, mass, pos, centers):
+    """Add particle i's force ``m a`` [N] and torque ``(x - C_k) x m a`` [N m] to ``part[c, k, 0:6]`` (float64)."""
+    m = np.float64(mass[i])
+    fx = m * ace[i, 0]
+    fy = m * ace[i, 1]
+    fz = m * ace[i, 2]
+    dx = pos[i, 0] - centers[k, 0]
+    dy = pos[i, 1] - centers[k, 1]
+    dz = pos[i, 2] - centers[k, 2]
+    part[c, k, 0] += fx
+    part[c, k, 1] += fy
+    part[c, k, 2] += fz
+    part[c, k, 3] += dy * fz - dz * fy
+    part[c, k, 4] += dz * fx - dx * fz
+    part[c, k, 5] += dx * fy - dy * fx
+
+
+@njit(inline="always")
+def place_particle(i, k, j, pos, vel, r0, centers, rot, v, w):
+    """Rigid placement of particle i of body k with offset ``r0[j]``: ``x = C + R r0``, ``v = V + w x (x - C)``."""
+    rx = rot[k, 0, 0] * r0[j, 0] + rot[k, 0, 1] * r0[j, 1] + rot[k, 0, 2] * r0[j, 2]
+    ry = rot[k, 1, 0] * r0[j, 0] + rot[k, 1, 1] * r0[j, 1] + rot[k, 1, 2] * r0[j, 2]
+    rz = rot[k, 2, 0] * r0[j, 0] + rot[k, 2, 1] * r0[j, 1] + rot[k, 2, 2] * r0[j, 2]
+    pos[i, 0] = centers[k, 0] + rx
+    pos[i, 1] = centers[k, 1] + ry
+    pos[i, 2] = centers[k, 2] + rz
+    vel[i, 0] = v[k, 0] + w[k, 1] * rz - w[k, 2] * ry
+    vel[i, 1] = v[k, 1] + w[k, 2] * rx - w[k, 0] * rz
+    vel[i, 2] = v[k, 2] + w[k, 0] * ry - w[k, 1] * rx
 
 
 @njit(parallel=True, cache=True)
@@ -32,19 +64,7 @@ def _force_sums(ace, mass, pos, body_of, centers, nchunks):
             k = body_of[i]
             if k < 0:
                 continue
-            m = np.float64(mass[i])
-            fx = m * ace[i, 0]
-            fy = m * ace[i, 1]
-            fz = m * ace[i, 2]
-            dx = pos[i, 0] - centers[k, 0]
-            dy = pos[i, 1] - centers[k, 1]
-            dz = pos[i, 2] - centers[k, 2]
-            part[c, k, 0] += fx
-            part[c, k, 1] += fy
-            part[c, k, 2] += fz
-            part[c, k, 3] += dy * fz - dz * fy
-            part[c, k, 4] += dz * fx - dx * fz
-            part[c, k, 5] += dx * fy - dy * fx
+            add_particle_wrench(part, c, k, i, ace, mass, pos, centers)
     out = np.zeros((nb, 6))
     for c in range(nchunks):
         out += part[c]
@@ -69,16 +89,7 @@ def _place(pos, vel, idp, body_of, r0, first_id, centers, rot, v, w):
         k = body_of[i]
         if k < 0:
             continue
-        j = idp[i] - first_id
-        rx = rot[k, 0, 0] * r0[j, 0] + rot[k, 0, 1] * r0[j, 1] + rot[k, 0, 2] * r0[j, 2]
-        ry = rot[k, 1, 0] * r0[j, 0] + rot[k, 1, 1] * r0[j, 1] + rot[k, 1, 2] * r0[j, 2]
-        rz = rot[k, 2, 0] * r0[j, 0] + rot[k, 2, 1] * r0[j, 1] + rot[k, 2, 2] * r0[j, 2]
-        pos[i, 0] = centers[k, 0] + rx
-        pos[i, 1] = centers[k, 1] + ry
-        pos[i, 2] = centers[k, 2] + rz
-        vel[i, 0] = v[k, 0] + w[k, 1] * rz - w[k, 2] * ry
-        vel[i, 1] = v[k, 1] + w[k, 2] * rx - w[k, 0] * rz
-        vel[i, 2] = v[k, 2] + w[k, 0] * ry - w[k, 1] * rx
+        place_particle(i, k, idp[i] - first_id, pos, vel, r0, centers, rot, v, w)
 
 
 def place_rigid(pos: np.ndarray, vel: np.ndarray, idp: np.ndarray, body_of: np.ndarray, r0: np.ndarray,

@@ -22,6 +22,8 @@ References:
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit, prange
 
@@ -58,6 +60,48 @@ def update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit):
     return OUT_NONE
 
 
+@njit(inline="always")
+def verlet_bound_at(i, dt2, rhop0, ar, rho_old, vel_new, rho_new, out_code):
+    """Verlet update of fixed/moving boundary particle ``i``: density (clamped at rho0), zero velocity."""
+    r = np.float64(rho_old[i]) + dt2 * np.float64(ar[i])
+    rho_new[i] = np.float32(max(r, rhop0))
+    vel_new[i, 0] = 0.0
+    vel_new[i, 1] = 0.0
+    vel_new[i, 2] = 0.0
+    out_code[i] = OUT_NONE
+
+
+@njit(inline="always")
+def verlet_fluid_at(i, dt, dt2, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                    pos, vel, vel_old, rho_old, ar, ace, ptype, use_shift, shift, vel_new, rho_new, out_code):
+    """Verlet update of fluid/floating particle ``i`` (see :func:`verlet_update`)."""
+    half_dt2 = 0.5 * dt * dt
+    rhonew = np.float32(np.float64(rho_old[i]) + dt2 * np.float64(ar[i]))
+    if ptype[i] == _FLUID:
+        agx = np.float64(ace[i, 0]) + gravity[0]
+        agy = np.float64(ace[i, 1]) + gravity[1]
+        agz = np.float64(ace[i, 2]) + gravity[2]
+        dx = np.float64(vel[i, 0]) * dt + agx * half_dt2
+        dy = np.float64(vel[i, 1]) * dt + agy * half_dt2
+        dz = np.float64(vel[i, 2]) * dt + agz * half_dt2
+        if use_shift:
+            dx += np.float64(shift[i, 0])
+            dy += np.float64(shift[i, 1])
+            dz += np.float64(shift[i, 2])
+        outrho = rhonew < rho_min or rhonew > rho_max
+        vel_new[i, 0] = np.float32(np.float64(vel_old[i, 0]) + agx * dt2)
+        vel_new[i, 1] = np.float32(np.float64(vel_old[i, 1]) + agy * dt2)
+        vel_new[i, 2] = np.float32(np.float64(vel_old[i, 2]) + agz * dt2)
+        rho_new[i] = rhonew
+        out_code[i] = update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit)
+    else:
+        vel_new[i, 0] = vel[i, 0]
+        vel_new[i, 1] = vel[i, 1]
+        vel_new[i, 2] = vel[i, 2]
+        rho_new[i] = max(rhonew, np.float32(rhop0))
+        out_code[i] = OUT_NONE
+
+
 @dual_kernel(PARALLEL_MIN_STEP)
 def verlet_update(nb, n, dt, dt2, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
                   pos, vel, rho, vel_old, rho_old, ar, ace, ptype, use_shift, shift, vel_new, rho_new, out_code):
@@ -81,39 +125,46 @@ def verlet_update(nb, n, dt, dt2, gravity, rhop0, rho_min, rho_max, dom_min, dom
         vel_new, rho_new: outputs at n+1.
         out_code: (n,) uint8 output, see the module docstring.
     """
-    half_dt2 = 0.5 * dt * dt
     for i in prange(nb):
-        r = np.float64(rho_old[i]) + dt2 * np.float64(ar[i])
-        rho_new[i] = np.float32(max(r, rhop0))
-        vel_new[i, 0] = 0.0
-        vel_new[i, 1] = 0.0
-        vel_new[i, 2] = 0.0
-        out_code[i] = OUT_NONE
+        verlet_bound_at(i, dt2, rhop0, ar, rho_old, vel_new, rho_new, out_code)
     for i in prange(nb, n):
-        rhonew = np.float32(np.float64(rho_old[i]) + dt2 * np.float64(ar[i]))
-        if ptype[i] == _FLUID:
-            agx = np.float64(ace[i, 0]) + gravity[0]
-            agy = np.float64(ace[i, 1]) + gravity[1]
-            agz = np.float64(ace[i, 2]) + gravity[2]
-            dx = np.float64(vel[i, 0]) * dt + agx * half_dt2
-            dy = np.float64(vel[i, 1]) * dt + agy * half_dt2
-            dz = np.float64(vel[i, 2]) * dt + agz * half_dt2
-            if use_shift:
-                dx += np.float64(shift[i, 0])
-                dy += np.float64(shift[i, 1])
-                dz += np.float64(shift[i, 2])
-            outrho = rhonew < rho_min or rhonew > rho_max
-            vel_new[i, 0] = np.float32(np.float64(vel_old[i, 0]) + agx * dt2)
-            vel_new[i, 1] = np.float32(np.float64(vel_old[i, 1]) + agy * dt2)
-            vel_new[i, 2] = np.float32(np.float64(vel_old[i, 2]) + agz * dt2)
-            rho_new[i] = rhonew
-            out_code[i] = update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit)
-        else:
-            vel_new[i, 0] = vel[i, 0]
-            vel_new[i, 1] = vel[i, 1]
-            vel_new[i, 2] = vel[i, 2]
-            rho_new[i] = max(rhonew, np.float32(rhop0))
-            out_code[i] = OUT_NONE
+        verlet_fluid_at(i, dt, dt2, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                        pos, vel, vel_old, rho_old, ar, ace, ptype, use_shift, shift, vel_new, rho_new, out_code)
+
+
+@njit(inline="always")
+def predictor_bound_at(i, dt, rhop0, pos_pre, vel_pre, rho_pre, ar, pos, vel, rho, out_code):
+    """Symplectic predictor of fixed/moving boundary particle ``i`` (see :func:`symplectic_predictor`)."""
+    r = np.float64(rho_pre[i]) + 0.5 * dt * np.float64(ar[i])
+    rho[i] = np.float32(max(r, rhop0))
+    for c in range(3):
+        vel[i, c] = vel_pre[i, c]
+        pos[i, c] = pos_pre[i, c]
+    out_code[i] = OUT_NONE
+
+
+@njit(inline="always")
+def predictor_fluid_at(i, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                       pos_pre, vel_pre, rho_pre, ar, ace, ptype, pos, vel, rho, out_code):
+    """Symplectic predictor of fluid/floating particle ``i`` (see :func:`symplectic_predictor`)."""
+    dt05 = 0.5 * dt
+    rhonew = np.float32(np.float64(rho_pre[i]) + dt05 * np.float64(ar[i]))
+    for c in range(3):
+        pos[i, c] = pos_pre[i, c]
+    if ptype[i] == _FLUID:
+        dx = np.float64(vel_pre[i, 0]) * dt05
+        dy = np.float64(vel_pre[i, 1]) * dt05
+        dz = np.float64(vel_pre[i, 2]) * dt05
+        outrho = rhonew < rho_min or rhonew > rho_max
+        for c in range(3):
+            vel[i, c] = np.float32(np.float64(vel_pre[i, c]) + (np.float64(ace[i, c]) + gravity[c]) * dt05)
+        rho[i] = rhonew
+        out_code[i] = update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit)
+    else:
+        for c in range(3):
+            vel[i, c] = vel_pre[i, c]
+        rho[i] = max(rhonew, np.float32(rhop0))
+        out_code[i] = OUT_NONE
 
 
 @dual_kernel(PARALLEL_MIN_STEP)
@@ -124,32 +175,55 @@ def symplectic_predictor(nb, n, dt, gravity, rhop0, rho_min, rho_max, dom_min, d
     Inputs ``pos_pre, vel_pre, rho_pre`` are the start-of-step state; outputs ``pos, vel, rho`` (separate
     arrays). Boundary positions and velocities are copied, floating ones too; no shifting in the predictor.
     """
-    dt05 = 0.5 * dt
     for i in prange(nb):
-        r = np.float64(rho_pre[i]) + dt05 * np.float64(ar[i])
-        rho[i] = np.float32(max(r, rhop0))
+        predictor_bound_at(i, dt, rhop0, pos_pre, vel_pre, rho_pre, ar, pos, vel, rho, out_code)
+    for i in prange(nb, n):
+        predictor_fluid_at(i, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                           pos_pre, vel_pre, rho_pre, ar, ace, ptype, pos, vel, rho, out_code)
+
+
+@njit(inline="always")
+def corrector_bound_at(i, dt, rhop0, rho_pre, ar, vel, rho, out_code):
+    """Symplectic corrector of fixed/moving boundary particle ``i`` (see :func:`symplectic_corrector`)."""
+    eps = -(np.float64(ar[i]) / np.float64(rho[i])) * dt
+    r = np.float64(rho_pre[i]) * (2.0 - eps) / (2.0 + eps)
+    rho[i] = np.float32(max(r, rhop0))
+    for c in range(3):
+        vel[i, c] = 0.0
+    out_code[i] = OUT_NONE
+
+
+@njit(inline="always")
+def corrector_fluid_at(i, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                       pos_pre, vel_pre, rho_pre, ar, ace, ptype, use_shift, shift, pos, vel, rho, out_code):
+    """Symplectic corrector of fluid/floating particle ``i`` (see :func:`symplectic_corrector`)."""
+    dt05 = 0.5 * dt
+    eps = -(np.float64(ar[i]) / np.float64(rho[i])) * dt
+    rhonew = np.float32(np.float64(rho_pre[i]) * (2.0 - eps) / (2.0 + eps))
+    for c in range(3):
+        pos[i, c] = pos_pre[i, c]
+    if ptype[i] == _FLUID:
+        vx = np.float32(np.float64(vel_pre[i, 0]) + (np.float64(ace[i, 0]) + gravity[0]) * dt)
+        vy = np.float32(np.float64(vel_pre[i, 1]) + (np.float64(ace[i, 1]) + gravity[1]) * dt)
+        vz = np.float32(np.float64(vel_pre[i, 2]) + (np.float64(ace[i, 2]) + gravity[2]) * dt)
+        dx = (np.float64(vel_pre[i, 0]) + np.float64(vx)) * dt05
+        dy = (np.float64(vel_pre[i, 1]) + np.float64(vy)) * dt05
+        dz = (np.float64(vel_pre[i, 2]) + np.float64(vz)) * dt05
+        if use_shift:
+            dx += np.float64(shift[i, 0])
+            dy += np.float64(shift[i, 1])
+            dz += np.float64(shift[i, 2])
+        outrho = rhonew < rho_min or rhonew > rho_max
+        vel[i, 0] = vx
+        vel[i, 1] = vy
+        vel[i, 2] = vz
+        rho[i] = rhonew
+        out_code[i] = update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit)
+    else:
         for c in range(3):
             vel[i, c] = vel_pre[i, c]
-            pos[i, c] = pos_pre[i, c]
+        rho[i] = max(rhonew, np.float32(rhop0))
         out_code[i] = OUT_NONE
-    for i in prange(nb, n):
-        rhonew = np.float32(np.float64(rho_pre[i]) + dt05 * np.float64(ar[i]))
-        for c in range(3):
-            pos[i, c] = pos_pre[i, c]
-        if ptype[i] == _FLUID:
-            dx = np.float64(vel_pre[i, 0]) * dt05
-            dy = np.float64(vel_pre[i, 1]) * dt05
-            dz = np.float64(vel_pre[i, 2]) * dt05
-            outrho = rhonew < rho_min or rhonew > rho_max
-            for c in range(3):
-                vel[i, c] = np.float32(np.float64(vel_pre[i, c]) + (np.float64(ace[i, c]) + gravity[c]) * dt05)
-            rho[i] = rhonew
-            out_code[i] = update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit)
-        else:
-            for c in range(3):
-                vel[i, c] = vel_pre[i, c]
-            rho[i] = max(rhonew, np.float32(rhop0))
-            out_code[i] = OUT_NONE
 
 
 @dual_kernel(PARALLEL_MIN_STEP)
@@ -161,41 +235,38 @@ def symplectic_corrector(nb, n, dt, gravity, rhop0, rho_min, rho_max, dom_min, d
     ``rho = rho^n (2 - eps)/(2 + eps)`` with ``eps = -(ar/rho^(n+1/2)) dt`` (``rho`` holds rho^(n+1/2) on entry).
     Boundary: same density update (clamped at rho0), velocity 0, position unchanged.
     """
-    dt05 = 0.5 * dt
     for i in prange(nb):
-        eps = -(np.float64(ar[i]) / np.float64(rho[i])) * dt
-        r = np.float64(rho_pre[i]) * (2.0 - eps) / (2.0 + eps)
-        rho[i] = np.float32(max(r, rhop0))
-        for c in range(3):
-            vel[i, c] = 0.0
-        out_code[i] = OUT_NONE
+        corrector_bound_at(i, dt, rhop0, rho_pre, ar, vel, rho, out_code)
     for i in prange(nb, n):
-        eps = -(np.float64(ar[i]) / np.float64(rho[i])) * dt
-        rhonew = np.float32(np.float64(rho_pre[i]) * (2.0 - eps) / (2.0 + eps))
-        for c in range(3):
-            pos[i, c] = pos_pre[i, c]
-        if ptype[i] == _FLUID:
-            vx = np.float32(np.float64(vel_pre[i, 0]) + (np.float64(ace[i, 0]) + gravity[0]) * dt)
-            vy = np.float32(np.float64(vel_pre[i, 1]) + (np.float64(ace[i, 1]) + gravity[1]) * dt)
-            vz = np.float32(np.float64(vel_pre[i, 2]) + (np.float64(ace[i, 2]) + gravity[2]) * dt)
-            dx = (np.float64(vel_pre[i, 0]) + np.float64(vx)) * dt05
-            dy = (np.float64(vel_pre[i, 1]) + np.float64(vy)) * dt05
-            dz = (np.float64(vel_pre[i, 2]) + np.float64(vz)) * dt05
-            if use_shift:
-                dx += np.float64(shift[i, 0])
-                dy += np.float64(shift[i, 1])
-                dz += np.float64(shift[i, 2])
-            outrho = rhonew < rho_min or rhonew > rho_max
-            vel[i, 0] = vx
-            vel[i, 1] = vy
-            vel[i, 2] = vz
-            rho[i] = rhonew
-            out_code[i] = update_position(pos, i, dx, dy, dz, outrho, dom_min, dom_max, move_limit)
+        corrector_fluid_at(i, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                           pos_pre, vel_pre, rho_pre, ar, ace, ptype, use_shift, shift, pos, vel, rho, out_code)
+
+
+@njit(inline="always")
+def shifting_at(i, nb, dt, coef_h, tfs, dim, max_shift, vel, shift_sum, shift_off, shift):
+    """Shifting displacement of particle ``i`` (see :func:`shifting_displacement`)."""
+    if i < nb or shift_off[i] != 0:
+        shift[i, 0] = 0.0
+        shift[i, 1] = 0.0
+        shift[i, 2] = 0.0
+        return
+    coefumagn = dt * coef_h
+    coeftfs = dim - tfs
+    vx = np.float64(vel[i, 0])
+    vy = np.float64(vel[i, 1])
+    vz = np.float64(vel[i, 2])
+    umagn = coefumagn * math.sqrt(vx * vx + vy * vy + vz * vz)
+    if tfs > 0:
+        div = np.float64(shift_sum[i, 3])
+        if div < tfs:
+            umagn = 0.0
         else:
-            for c in range(3):
-                vel[i, c] = vel_pre[i, c]
-            rho[i] = max(rhonew, np.float32(rhop0))
-            out_code[i] = OUT_NONE
+            umagn *= (div - tfs) / coeftfs
+    for c in range(3):
+        d = np.float32(np.float64(shift_sum[i, c]) * umagn)
+        if abs(d) >= max_shift:
+            d = np.float32(max_shift) if d >= 0 else np.float32(-max_shift)
+        shift[i, c] = d
 
 
 @dual_kernel(PARALLEL_MIN_LIGHT)
@@ -212,26 +283,5 @@ def shifting_displacement(nb, n, dt, coef_h, tfs, dim, max_shift, vel, shift_sum
         vel: (n,3) float32 [m/s]; shift_sum: (n,4) float32 from the interaction; shift_off: (n,) uint8.
         shift: (n,3) float32 output [m] (boundary rows set to 0).
     """
-    coefumagn = dt * coef_h
-    coeftfs = dim - tfs
     for i in prange(n):
-        if i < nb or shift_off[i] != 0:
-            shift[i, 0] = 0.0
-            shift[i, 1] = 0.0
-            shift[i, 2] = 0.0
-            continue
-        vx = np.float64(vel[i, 0])
-        vy = np.float64(vel[i, 1])
-        vz = np.float64(vel[i, 2])
-        umagn = coefumagn * np.sqrt(vx * vx + vy * vy + vz * vz)
-        if tfs > 0:
-            div = np.float64(shift_sum[i, 3])
-            if div < tfs:
-                umagn = 0.0
-            else:
-                umagn *= (div - tfs) / coeftfs
-        for c in range(3):
-            d = np.float32(np.float64(shift_sum[i, c]) * umagn)
-            if abs(d) >= max_shift:
-                d = np.float32(max_shift) if d >= 0 else np.float32(-max_shift)
-            shift[i, c] = d
+        shifting_at(i, nb, dt, coef_h, tfs, dim, max_shift, vel, shift_sum, shift_off, shift)

@@ -101,7 +101,7 @@ def kernel_constants(dim: int, h: float) -> KernelConstants:
 @njit(inline="always", fastmath=FASTMATH)
 def wendland_w(rr2, kc):
     """Wendland C2 kernel W = alpha_D (1+2q)(1-q/2)^4, q = r/h [1/m^dim]; ``rr2`` = r^2 [m^2]."""
-    qq = np.sqrt(rr2) * kc.inv_h
+    qq = math.sqrt(rr2) * kc.inv_h
     wqq1 = _ONE - _HALF * qq
     wqq2 = wqq1 * wqq1
     return kc.awen * (qq + qq + _ONE) * wqq2 * wqq2
@@ -110,14 +110,14 @@ def wendland_w(rr2, kc):
 @njit(inline="always", fastmath=FASTMATH)
 def wendland_fac(rr2, kc):
     """Wendland C2 F = (dW/dr)/r = -5 alpha_D/h^2 (1-q/2)^3 [1/m^(dim+2)]; ``rr2`` = r^2 [m^2]."""
-    wqq1 = _ONE - _HALF * np.sqrt(rr2) * kc.inv_h
+    wqq1 = _ONE - _HALF * math.sqrt(rr2) * kc.inv_h
     return kc.bwenh * wqq1 * wqq1 * wqq1
 
 
 @njit(inline="always", fastmath=FASTMATH)
 def cubic_w(rr2, kc):
     """Cubic spline W = a2 (1 - 1.5q^2 + 0.75q^3) (q <= 1), a2/4 (2-q)^3 (1 < q <= 2) [1/m^dim]."""
-    qq = np.sqrt(rr2) * kc.inv_h
+    qq = math.sqrt(rr2) * kc.inv_h
     if qq > _ONE:
         wqq1 = _TWO - qq
         return kc.a24 * (wqq1 * wqq1 * wqq1)
@@ -127,7 +127,7 @@ def cubic_w(rr2, kc):
 @njit(inline="always", fastmath=FASTMATH)
 def cubic_fac(rr2, kc):
     """Cubic spline F = (dW/dr)/r [1/m^(dim+2)]; needs ``rr2 > 0``."""
-    rad = np.sqrt(rr2)
+    rad = math.sqrt(rr2)
     qq = rad * kc.inv_h
     if qq > _ONE:
         wqq1 = _TWO - qq

@@ -103,7 +103,7 @@ def sps_tau(gxx, gxy, gxz, gyy, gyz, gzz, rho, spssmag, spsblin):
     """
     pow1 = gxx * gxx + gyy * gyy + gzz * gzz
     prr = gxy * gxy + gxz * gxz + gyz * gyz + pow1 + pow1
-    visc_sps = spssmag * np.sqrt(prr)
+    visc_sps = spssmag * math.sqrt(prr)
     div_u = gxx + gyy + gzz
     sumsps = -(visc_sps * div_u + spsblin * prr)
     two_visc = visc_sps + visc_sps

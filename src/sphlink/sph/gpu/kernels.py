@@ -1,0 +1,493 @@
+"""CUDA kernels of the GPU fluid step (numba-cuda), one thread per particle (or per cell, chunk, body).
+
+The physics is not written here: every kernel calls the CPU path's per-particle and per-pair helpers, which
+numba-cuda compiles for the device (``@njit`` functions called from a CUDA kernel are retargeted):
+
+- interactions: the per-target functions of :mod:`sphlink.sph.interaction` (``_make_fluid_target``,
+  ``_make_bound_target``), which call the row loop and the laws of ``kernels``, ``eos``, ``viscosity`` and
+  ``diffusion``; gather over the neighbour cells as contiguous cell ranges, no atomics;
+- integrators: ``verlet_*_at``, ``predictor_*_at``, ``corrector_*_at``, ``shifting_at``
+  (:mod:`sphlink.sph.integrators`); pressure: ``tait_pressure``; SPS stress: ``sps_tau``;
+- cells: ``cell_of`` (:mod:`sphlink.sph.cells`); floating bodies: ``add_particle_wrench`` and
+  ``place_particle`` (:mod:`sphlink.sph.floating`).
+
+What is device-specific is only the parallel plumbing: the counting sort by cell (histogram with atomics,
+chunked prefix sum, scatter with atomics, then an insertion sort of each cell's slice by the old index, so the
+order equals the CPU's stable counting sort), block reductions for the time step and the bounding box, and
+per-chunk partial sums of the body wrenches (no atomics, deterministic).
+
+Status flags (:data:`FLAG_NAMES`) are written as the constant 1 by any thread that sees the condition (a
+benign race); the solver reads the few bytes after each stage and raises on the host.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import config, cuda, float64, njit
+
+from sphlink.sph import cells as _cells
+from sphlink.sph import eos as _eos
+from sphlink.sph import floating as _floating
+from sphlink.sph import integrators as _integrators
+from sphlink.sph import viscosity as _viscosity
+from sphlink.sph._jit import python_twin
+from sphlink.sph.config import ParticleKind
+from sphlink.sph.interaction import _make_bound_target, _make_fluid_target
+
+
+def _device(fn):
+    """The CPU path's helper ``fn`` as the kernels call it: the ``@njit`` dispatcher itself on a GPU
+    (numba-cuda compiles it for the device), its Python twin under the CUDA simulator."""
+    return python_twin(fn) if config.ENABLE_CUDASIM else fn
+
+
+def _device_helper(fn):
+    """A kernel-side helper defined here (or a per-target closure of the CPU path): ``@njit``, compiled for the
+    device when a kernel calls it; under the simulator a simulated device function running its Python twin
+    (the simulator provides ``cuda.threadIdx`` and friends to device functions only)."""
+    if config.ENABLE_CUDASIM:
+        return cuda.jit(device=True)(python_twin(fn))
+    return njit(inline="always")(fn)
+
+
+cell_of = _device(_cells.cell_of)
+tait_pressure = _device(_eos.tait_pressure)
+add_particle_wrench = _device(_floating.add_particle_wrench)
+place_particle = _device(_floating.place_particle)
+verlet_bound_at = _device(_integrators.verlet_bound_at)
+verlet_fluid_at = _device(_integrators.verlet_fluid_at)
+predictor_bound_at = _device(_integrators.predictor_bound_at)
+predictor_fluid_at = _device(_integrators.predictor_fluid_at)
+corrector_bound_at = _device(_integrators.corrector_bound_at)
+corrector_fluid_at = _device(_integrators.corrector_fluid_at)
+shifting_at = _device(_integrators.shifting_at)
+sps_tau = _device(_viscosity.sps_tau)
+
+#: Threads per block of the reduction kernels (their shared arrays are sized by it; a power of two).
+RED_THREADS = 128
+#: Columns of the generic max-reduction (bounding box: -x, -y, -z, x, y, z; time step: 4 maxima).
+RED_COLUMNS = 6
+
+#: Indices into the status-flag array.
+FLAG_BOUND_RHO, FLAG_FLOAT_RHO, FLAG_MOTION_LIMIT, FLAG_MOVING_OUT, FLAG_FLOAT_OUT, FLAG_FLOAT_VEL = range(6)
+#: Meaning of each status flag (index = flag).
+FLAG_NAMES = ("boundary density above rhop_out_max or NaN", "floating density above rhop_out_max or NaN",
+              "moving boundary moved more than 0.9 cell in one step", "moving boundary left the domain",
+              "floating particle left the domain", "non-finite floating particle velocity")
+NFLAGS = len(FLAG_NAMES)
+
+_MOVING = int(ParticleKind.MOVING)
+_FLOATING = int(ParticleKind.FLOATING)
+
+
+@_device_helper
+def _max_nan(a, b):
+    """max(a, b) that keeps a NaN of either operand."""
+    return a if (a != a or a >= b) else b
+
+
+@_device_helper
+def _inside(pos, i, dom_min, dom_max):
+    return (pos[i, 0] >= dom_min[0] and pos[i, 0] < dom_max[0] and pos[i, 1] >= dom_min[1]
+            and pos[i, 1] < dom_max[1] and pos[i, 2] >= dom_min[2] and pos[i, 2] < dom_max[2])
+
+
+# ------------------------------------------------------------------------------------------ reductions
+@_device_helper
+def _block_max_store(sm, ncols, out, row):
+    """Tree reduction of ``sm`` (RED_THREADS, RED_COLUMNS) over the block; thread 0 writes ``out[row, :]``."""
+    tid = cuda.threadIdx.x
+    cuda.syncthreads()
+    s = RED_THREADS // 2
+    while s > 0:
+        if tid < s:
+            for q in range(ncols):
+                sm[tid, q] = _max_nan(sm[tid, q], sm[tid + s, q])
+        cuda.syncthreads()
+        s //= 2
+    if tid == 0:
+        for q in range(ncols):
+            out[row, q] = sm[0, q]
+
+
+@cuda.jit
+def k_bbox(pos, n, out_code, part):
+    """Per-block max of (-x, -y, -z, x, y, z) over kept particles ``[0, n)`` into ``part`` (blocks, 6)."""
+    sm = cuda.shared.array((RED_THREADS, RED_COLUMNS), float64)
+    tid = cuda.threadIdx.x
+    for q in range(6):
+        sm[tid, q] = -math.inf
+    i = cuda.grid(1)
+    while i < n:
+        if out_code[i] == 0:
+            for a in range(3):
+                v = pos[i, a]
+                sm[tid, a] = _max_nan(sm[tid, a], -v)
+                sm[tid, 3 + a] = _max_nan(sm[tid, 3 + a], v)
+        i += cuda.gridsize(1)
+    _block_max_store(sm, 6, part, cuda.blockIdx.x)
+
+
+@cuda.jit
+def k_maxima(nb, n, vel_from, vel, ace, ar, visc, part):
+    """Per-block (|v|^2 over [vel_from, n), |ace|^2 over [nb, n), visc, |ar|) maxima into ``part`` (blocks, 4)."""
+    sm = cuda.shared.array((RED_THREADS, RED_COLUMNS), float64)
+    tid = cuda.threadIdx.x
+    for q in range(4):
+        sm[tid, q] = 0.0
+    i = cuda.grid(1)
+    while i < n:
+        if i >= vel_from:
+            v2 = float64(vel[i, 0]) ** 2 + float64(vel[i, 1]) ** 2 + float64(vel[i, 2]) ** 2
+            sm[tid, 0] = _max_nan(sm[tid, 0], v2)
+        if i >= nb:
+            a2 = float64(ace[i, 0]) ** 2 + float64(ace[i, 1]) ** 2 + float64(ace[i, 2]) ** 2
+            sm[tid, 1] = _max_nan(sm[tid, 1], a2)
+        sm[tid, 2] = _max_nan(sm[tid, 2], float64(visc[i]))
+        sm[tid, 3] = _max_nan(sm[tid, 3], abs(float64(ar[i])))
+        i += cuda.gridsize(1)
+    _block_max_store(sm, 4, part, cuda.blockIdx.x)
+
+
+@cuda.jit
+def k_max_rows(part, nrows, ncols, out):
+    """Column maxima of ``part[:nrows, :ncols]`` into ``out[0, :ncols]`` (launch one block of RED_THREADS)."""
+    sm = cuda.shared.array((RED_THREADS, RED_COLUMNS), float64)
+    tid = cuda.threadIdx.x
+    for q in range(ncols):
+        sm[tid, q] = -math.inf
+    r = tid
+    while r < nrows:
+        for q in range(ncols):
+            sm[tid, q] = _max_nan(sm[tid, q], part[r, q])
+        r += RED_THREADS
+    _block_max_store(sm, ncols, out, 0)
+
+
+# ------------------------------------------------------------------------------------------ cell sort
+@cuda.jit
+def k_cells(pos, start, stop, origin, inv, ncx, ncy, ncz, out_code, cell, counts):
+    """Cell id of particles ``[start, stop)`` (``ncells`` for excluded ones) and its histogram (atomics)."""
+    i = cuda.grid(1) + start
+    if i < stop:
+        c = ncx * ncy * ncz
+        if out_code[i] == 0:
+            c = cell_of(pos, i, origin, inv, ncx, ncy, ncz)
+        cell[i] = c
+        cuda.atomic.add(counts, c, 1)
+
+
+@cuda.jit
+def k_fill(arr, m, value):
+    """``arr[:m] = value``."""
+    i = cuda.grid(1)
+    if i < m:
+        arr[i] = value
+
+
+@cuda.jit
+def k_copy(src, start, stop, dst):
+    """``dst[i] = src[i]`` for i in ``[start, stop)``."""
+    i = cuda.grid(1) + start
+    if i < stop:
+        dst[i] = src[i]
+
+
+@cuda.jit
+def k_iota(arr, start, stop):
+    """``arr[i] = i`` for i in ``[start, stop)``."""
+    i = cuda.grid(1) + start
+    if i < stop:
+        arr[i] = i
+
+
+@cuda.jit
+def k_scan_chunks(counts, m, chunk, partial):
+    """Sum of each chunk of ``counts[:m]`` into ``partial``."""
+    t = cuda.grid(1)
+    c0 = t * chunk
+    if c0 < m:
+        s = 0
+        for c in range(c0, min(m, c0 + chunk)):
+            s += counts[c]
+        partial[t] = s
+
+
+@cuda.jit
+def k_scan_partials(partial, nchunks, start):
+    """Exclusive prefix sum of ``partial[:nchunks]`` in place, offset by ``start`` (one thread)."""
+    if cuda.grid(1) == 0:
+        acc = start
+        for t in range(nchunks):
+            v = partial[t]
+            partial[t] = acc
+            acc += v
+
+
+@cuda.jit
+def k_scan_write(counts, m, chunk, partial, begin, offset):
+    """``begin[c]`` = start + sum(counts[:c]) for c in [0, m]; ``offset`` gets a copy of ``begin[:m]``."""
+    t = cuda.grid(1)
+    c0 = t * chunk
+    if c0 < m:
+        acc = partial[t]
+        c1 = min(m, c0 + chunk)
+        for c in range(c0, c1):
+            begin[c] = acc
+            offset[c] = acc
+            acc += counts[c]
+        if c1 == m:
+            begin[m] = acc
+
+
+@cuda.jit
+def k_scatter(cell, start, stop, offset, perm):
+    """``perm[offset[cell[i]]++] = i`` (atomics; the order inside a cell is fixed by :func:`k_sort_cells`)."""
+    i = cuda.grid(1) + start
+    if i < stop:
+        j = cuda.atomic.add(offset, cell[i], 1)
+        perm[j] = i
+
+
+@cuda.jit
+def k_sort_cells(begin, m, perm):
+    """Insertion sort of each cell's slice ``perm[begin[c]:begin[c+1]]`` (stable order, as the CPU sort)."""
+    c = cuda.grid(1)
+    if c < m:
+        j0 = begin[c]
+        j1 = begin[c + 1]
+        for j in range(j0 + 1, j1):
+            v = perm[j]
+            k = j - 1
+            while k >= j0 and perm[k] > v:
+                perm[k + 1] = perm[k]
+                k -= 1
+            perm[k + 1] = v
+
+
+@cuda.jit
+def k_permute_1d(src, perm, start, stop, dst):
+    """``dst[i] = src[perm[i]]`` for i in ``[start, stop)``."""
+    i = cuda.grid(1) + start
+    if i < stop:
+        dst[i] = src[perm[i]]
+
+
+@cuda.jit
+def k_permute_2d(src, perm, start, stop, dst):
+    """``dst[i, :] = src[perm[i], :]`` for i in ``[start, stop)``."""
+    i = cuda.grid(1) + start
+    if i < stop:
+        p = perm[i]
+        for c in range(src.shape[1]):
+            dst[i, c] = src[p, c]
+
+
+# ------------------------------------------------------------------------------------------ interactions
+@cuda.jit
+def k_prepare(pos, vel, rho, n, rhop0, b, gamma, x, y, z, vx, vy, vz, press):
+    """SoA position/velocity components and the Tait pressure (as ``interaction.prepare_interaction``)."""
+    i = cuda.grid(1)
+    if i < n:
+        x[i] = pos[i, 0]
+        y[i] = pos[i, 1]
+        z[i] = pos[i, 2]
+        vx[i] = vel[i, 0]
+        vy[i] = vel[i, 1]
+        vz[i] = vel[i, 2]
+        press[i] = np.float32(tait_pressure(float64(rho[i]), rhop0, b, gamma))
+
+
+_INTERACTION_KERNELS: dict[tuple[int, ...], object] = {}
+
+
+def interaction_kernel(opts: tuple[int, ...]):
+    """The interaction kernel for ``opts`` = (dim, kernel, visco_kind, ddt, shift_mode, with_floating,
+    ddt_series): one thread per particle, fixed/moving targets ``[0, nb)``, fluid/floating ``[nb, n)``.
+
+    It runs the CPU path's per-target functions (the options are closure constants, as on the CPU)."""
+    kern = _INTERACTION_KERNELS.get(opts)
+    if kern is not None:
+        return kern
+    fluid_target = _device_helper(_make_fluid_target(*opts))
+    bound_target = _device_helper(_make_bound_target(opts[0], opts[1]))
+
+    def interactions(nb, n, kc, pc, coefs, ncx, ncy, ncz, srange, cell, begin_b, begin_f,
+                     x, y, z, vx, vy, vz, rho, press, mass, ptype, tau, ace, ar, visc, shift_sum, shift_off, strain):
+        i = cuda.grid(1)
+        grid = (ncx, ncy, ncz, srange)
+        arrays = (x, y, z, vx, vy, vz, rho, press, mass, ptype, tau)
+        out = (ace, ar, visc, shift_sum, shift_off, strain)
+        if i < nb:
+            bound_target(i, 0, kc, pc, coefs, grid, cell, begin_b, begin_f, arrays, out)
+        elif i < n:
+            fluid_target(i, 0, kc, pc, coefs, grid, cell, begin_b, begin_f, arrays, out)
+
+    kern = cuda.jit(interactions)
+    _INTERACTION_KERNELS[opts] = kern
+    return kern
+
+
+@cuda.jit
+def k_sps_tau(start, n, strain, rho, spssmag, spsblin, tau):
+    """SPS tau/rho^2 of particles ``[start, n)`` from the strain sums (``viscosity.sps_tau``)."""
+    i = cuda.grid(1) + start
+    if i < n:
+        t = sps_tau(strain[i, 0], strain[i, 1], strain[i, 2], strain[i, 3], strain[i, 4], strain[i, 5],
+                    rho[i], spssmag, spsblin)
+        for c in range(6):
+            tau[i, c] = t[c]
+
+
+@cuda.jit
+def k_transpose_tau(tau, n, tau_t):
+    """``tau_t[:, i] = tau[i, :]`` (component-major copy for the interaction)."""
+    i = cuda.grid(1)
+    if i < n:
+        for c in range(6):
+            tau_t[c, i] = tau[i, c]
+
+
+# ------------------------------------------------------------------------------------------ integrators
+@cuda.jit
+def k_verlet(nb, n, dt, dt2, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+             pos, vel, vel_old, rho_old, ar, ace, ptype, use_shift, shift, vel_new, rho_new, out_code):
+    """Verlet update (``integrators.verlet_update``)."""
+    i = cuda.grid(1)
+    if i < nb:
+        verlet_bound_at(i, dt2, rhop0, ar, rho_old, vel_new, rho_new, out_code)
+    elif i < n:
+        verlet_fluid_at(i, dt, dt2, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                        pos, vel, vel_old, rho_old, ar, ace, ptype, use_shift, shift, vel_new, rho_new, out_code)
+
+
+@cuda.jit
+def k_predictor(nb, n, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                pos_pre, vel_pre, rho_pre, ar, ace, ptype, pos, vel, rho, out_code):
+    """Symplectic predictor (``integrators.symplectic_predictor``)."""
+    i = cuda.grid(1)
+    if i < nb:
+        predictor_bound_at(i, dt, rhop0, pos_pre, vel_pre, rho_pre, ar, pos, vel, rho, out_code)
+    elif i < n:
+        predictor_fluid_at(i, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                           pos_pre, vel_pre, rho_pre, ar, ace, ptype, pos, vel, rho, out_code)
+
+
+@cuda.jit
+def k_corrector(nb, n, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                pos_pre, vel_pre, rho_pre, ar, ace, ptype, use_shift, shift, pos, vel, rho, out_code):
+    """Symplectic corrector (``integrators.symplectic_corrector``)."""
+    i = cuda.grid(1)
+    if i < nb:
+        corrector_bound_at(i, dt, rhop0, rho_pre, ar, vel, rho, out_code)
+    elif i < n:
+        corrector_fluid_at(i, dt, gravity, rhop0, rho_min, rho_max, dom_min, dom_max, move_limit,
+                           pos_pre, vel_pre, rho_pre, ar, ace, ptype, use_shift, shift, pos, vel, rho, out_code)
+
+
+@cuda.jit
+def k_shifting(nb, n, dt, coef_h, tfs, dim, max_shift, vel, shift_sum, shift_off, shift):
+    """Shifting displacement (``integrators.shifting_displacement``)."""
+    i = cuda.grid(1)
+    if i < n:
+        shifting_at(i, nb, dt, coef_h, tfs, dim, max_shift, vel, shift_sum, shift_off, shift)
+
+
+@cuda.jit
+def k_check_density(nb, n, rho, ptype, rho_max, flags):
+    """Flag boundary / floating densities above ``rho_max`` or NaN."""
+    i = cuda.grid(1)
+    if i < n:
+        bad = not rho[i] <= rho_max
+        if bad and i < nb:
+            flags[FLAG_BOUND_RHO] = 1
+        elif bad and ptype[i] == _FLOATING:
+            flags[FLAG_FLOAT_RHO] = 1
+
+
+# ------------------------------------------------------------------------------------------ motion, floating
+@cuda.jit
+def k_motion(nb, pos, vel, ptype, mk, mat_of_mk, mats, dt, keep_y, move_limit, dom_min, dom_max, flags):
+    """Move moving boundary particles by the 4x4 matrix ``mats[mat_of_mk[mk]]``; velocity = displacement/dt."""
+    i = cuda.grid(1)
+    if i < nb and ptype[i] == _MOVING:
+        m = mk[i]
+        if m < 0 or m >= mat_of_mk.shape[0]:
+            return
+        k = mat_of_mk[m]
+        if k < 0:
+            return
+        ox = pos[i, 0]
+        oy = pos[i, 1]
+        oz = pos[i, 2]
+        nx = mats[k, 0, 0] * ox + mats[k, 0, 1] * oy + mats[k, 0, 2] * oz + mats[k, 0, 3]
+        ny = mats[k, 1, 0] * ox + mats[k, 1, 1] * oy + mats[k, 1, 2] * oz + mats[k, 1, 3]
+        nz = mats[k, 2, 0] * ox + mats[k, 2, 1] * oy + mats[k, 2, 2] * oz + mats[k, 2, 3]
+        if keep_y:
+            ny = oy
+        dx = nx - ox
+        dy = ny - oy
+        dz = nz - oz
+        if abs(dx) > move_limit or abs(dy) > move_limit or abs(dz) > move_limit:
+            flags[FLAG_MOTION_LIMIT] = 1
+        pos[i, 0] = nx
+        pos[i, 1] = ny
+        pos[i, 2] = nz
+        vel[i, 0] = dx / dt
+        vel[i, 1] = dy / dt
+        vel[i, 2] = dz / dt
+        if not _inside(pos, i, dom_min, dom_max):
+            flags[FLAG_MOVING_OUT] = 1
+
+
+@_device_helper
+def _body(mk, i, mk_to_body):
+    m = mk[i]
+    if m < 0 or m >= mk_to_body.shape[0]:
+        return -1
+    return mk_to_body[m]
+
+
+@cuda.jit
+def k_wrench_chunks(nb, n, chunk, ace, mass, pos, mk, mk_to_body, centers, part):
+    """Per-chunk partial sums of the body force and torque (``floating.add_particle_wrench``), one thread each."""
+    c = cuda.grid(1)
+    if c < part.shape[0]:
+        for k in range(part.shape[1]):
+            for q in range(6):
+                part[c, k, q] = 0.0
+        i0 = nb + c * chunk
+        for i in range(i0, min(n, i0 + chunk)):
+            k = _body(mk, i, mk_to_body)
+            if k >= 0:
+                add_particle_wrench(part, c, k, i, ace, mass, pos, centers)
+
+
+@cuda.jit
+def k_wrench_total(part, out):
+    """``out[k, q] = sum_c part[c, k, q]`` in chunk order (one thread per (k, q))."""
+    t = cuda.grid(1)
+    nbody = part.shape[1]
+    if t < nbody * 6:
+        k = t // 6
+        q = t - 6 * k
+        s = 0.0
+        for c in range(part.shape[0]):
+            s += part[c, k, q]
+        out[k, q] = s
+
+
+@cuda.jit
+def k_place(nb, n, pos, vel, idp, mk, mk_to_body, r0, first_id, centers, rot, v, w, dom_min, dom_max, flags):
+    """Rigid placement of the floating particles (``floating.place_particle``) and their checks."""
+    i = cuda.grid(1) + nb
+    if i < n:
+        k = _body(mk, i, mk_to_body)
+        if k >= 0:
+            place_particle(i, k, int(idp[i]) - first_id, pos, vel, r0, centers, rot, v, w)
+            if not _inside(pos, i, dom_min, dom_max):
+                flags[FLAG_FLOAT_OUT] = 1
+            if not (math.isfinite(vel[i, 0]) and math.isfinite(vel[i, 1]) and math.isfinite(vel[i, 2])):
+                flags[FLAG_FLOAT_VEL] = 1

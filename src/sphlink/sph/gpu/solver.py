@@ -1,0 +1,618 @@
+"""The fluid step on an NVIDIA GPU: :class:`GpuSolver`, the device twin of :class:`sphlink.sph.solver.Solver`.
+
+Same stages, same order and the same float32/float64 arithmetic as the CPU solver (its module docstring
+describes them); every particle array stays on the device. Per step the host receives a few scalars (the
+four maxima of the time step, the bounding box, the particle count after exclusions, the status flags) and,
+with floating bodies, the force and torque of each body; it sends back the body states (centre, rotation,
+velocities) and the matrices of moving objects. Particles are copied to the host only when
+:attr:`GpuSolver.state` is read (output times), when fluid particles are excluded (their records), and to
+describe an error.
+
+Sorting by cell is a counting sort on the device whose order equals the CPU's stable sort, so the CPU and
+GPU solvers visit the neighbours in the same order; their results agree to float32 round-off (fused
+multiply-adds and the compiler's choices differ; tests/gpu checks the agreement through Numba's CUDA
+simulator).
+
+Floating bodies: the hook must be a :class:`sphlink.coupling.FloatingCoupling` (or provide its
+``advance_bodies``, ``body_of``, ``r0``, ``first_id`` and ``n``): the force sums and the rigid placement run
+on the device, the body dynamics on the host.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time as _time
+from typing import Any
+
+import numpy as np
+
+from sphlink.errors import SimulationError
+from sphlink.multibody.interface import quat_to_matrix
+from sphlink.sph.cells import CellGrid, make_grid
+from sphlink.sph.config import ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
+from sphlink.sph.constants import DerivedConstants, derive_constants
+from sphlink.sph.gpu import kernels as K
+from sphlink.sph.gpu._device import require_cuda
+from sphlink.sph.integrators import OUT_MOVE, OUT_POS, OUT_REASONS, OUT_RHO
+from sphlink.sph.motion import MotionProvider
+from sphlink.sph.solver import _DTMIN_WARN_FACTOR, TIMER_KEYS, ExcludedParticles, StepInfo, _default_domain, _Reductions
+from sphlink.sph.state import ParticleState
+from sphlink.sph.timestep import variable_dt
+
+_log = logging.getLogger(__name__)
+
+#: Default threads per block of the per-particle kernels (tune on the GPU: 64-256).
+DEFAULT_BLOCK_SIZE = 128
+#: Blocks of the first reduction stage (grid-stride loops; the second stage is one block).
+REDUCTION_BLOCKS = 120
+#: Cells per thread of the chunked prefix sum.
+SCAN_CHUNK = 256
+#: Chunks (threads) of the per-body force sums.
+WRENCH_CHUNKS = 1024
+
+_PARTICLE_FIELDS = ("pos", "vel", "rho", "ptype", "mk", "idp", "mass")
+
+
+class GpuSolver:
+    """DualSPHysics-like WCSPH solver on a CUDA GPU, with the interface of :class:`~sphlink.sph.solver.Solver`.
+
+    Args:
+        config: the run configuration.
+        state: initial particles (copied to the device; not modified).
+        motion: provider of moving-boundary displacements, or ``None``.
+        floating_update: a :class:`sphlink.coupling.FloatingCoupling`, or ``None``.
+        block_size: threads per block of the per-particle kernels.
+
+    Raises:
+        DeviceError: no CUDA device (or numba-cuda) is available.
+        ValueError: invalid state (as :class:`~sphlink.sph.solver.Solver`).
+        NotImplementedError: a floating hook that is not a ``FloatingCoupling``.
+    """
+
+    def __init__(self, config: SphConfig, state: ParticleState, motion: MotionProvider | None = None, *,
+                 floating_update: Any = None, block_size: int = DEFAULT_BLOCK_SIZE) -> None:
+        self.cuda = require_cuda()
+        self.config = cfg = config
+        self.constants: DerivedConstants = derive_constants(config)
+        self.motion = motion
+        self.floating_update = floating_update
+        self.block_size = int(block_size)
+        state.validate()
+        if np.any(state.rho < cfg.rhop_out_min) or np.any(state.rho > cfg.rhop_out_max):
+            raise ValueError(f"initial densities must lie within [rhop_out_min, rhop_out_max]="
+                             f"[{cfg.rhop_out_min}, {cfg.rhop_out_max}]; found [{state.rho.min()}, "
+                             f"{state.rho.max()}]")
+        self.domain_min, self.domain_max = _default_domain(cfg, state.pos)
+        inside = np.all((state.pos >= self.domain_min) & (state.pos < self.domain_max), axis=1)
+        if not np.all(inside):
+            k = int(np.argmin(inside))
+            raise ValueError(f"particle idp={int(state.idp[k])} at {state.pos[k].tolist()} lies outside the "
+                             f"domain [{self.domain_min.tolist()}, {self.domain_max.tolist()})")
+        self.time = 0.0  #: simulated time [s]
+        self.nstep = 0  #: completed steps
+        self.timers: dict[str, float] = dict.fromkeys(TIMER_KEYS, 0.0)  #: seconds per phase
+        self.excluded: list[ExcludedParticles] = []  #: exclusion records, oldest first
+        self.n_out_pos = 0
+        self.n_out_rho = 0
+        self.n_out_move = 0
+        self.n_dt_adjusted = 0
+        self._dtmin_warn = 1
+        self._verlet_step = 0
+        self.dt_pre = self.constants.dt_ini  #: Symplectic: dt of the next step [s]
+        self.last_dt = 0.0
+        self._red = _Reductions()
+        self._gamma = int(cfg.gamma) if float(cfg.gamma).is_integer() else float(cfg.gamma)
+        self.sps = cfg.visco_treatment == ViscosityKind.LAMINAR_SPS
+        self.verlet = cfg.step_algorithm == StepAlgorithm.VERLET
+        self._state_cache: tuple[int, int, ParticleState] | None = None
+        self._version = 0
+        self._upload(state)
+        self._setup_floating()
+        self._grid: CellGrid | None = None
+        self.regrids = 0
+        t0 = _time.perf_counter()
+        self._interact_kernel = K.interaction_kernel(self._options())
+        self._divide(sort_bound=True)
+        self.compile_time = _time.perf_counter() - t0  #: seconds of the first sort (kernels compile lazily)
+
+    # ------------------------------------------------------------------ setup
+    def _upload(self, st: ParticleState) -> None:
+        cuda = self.cuda
+        bound = st.ptype <= ParticleKind.MOVING
+        order = np.concatenate([np.nonzero(bound)[0], np.nonzero(~bound)[0]])
+        n = st.n
+        self.n = n
+        self._capacity = n
+        self.nb = int(np.count_nonzero(bound))
+        self.n_fluid0 = int(np.count_nonzero(st.ptype == ParticleKind.FLUID))
+        self.with_floating = bool(np.any(st.ptype == ParticleKind.FLOATING))
+        self.has_moving = bool(np.any(st.ptype == ParticleKind.MOVING))
+        host = {
+            "pos": np.ascontiguousarray(st.pos[order], np.float64),
+            "vel": np.ascontiguousarray(st.vel[order], np.float32),
+            "rho": np.ascontiguousarray(st.rho[order], np.float32),
+            "ptype": np.ascontiguousarray(st.ptype[order], np.uint8),
+            "mk": np.ascontiguousarray(st.mk[order], np.int32),
+            "idp": np.ascontiguousarray(st.idp[order], np.uint32),
+            "mass": np.ascontiguousarray(st.mass[order], np.float32),
+        }
+        for name, tail in (("vel_m1", (3,)), ("rho_m1", ()), ("tau", (6,))):
+            arr = getattr(st, name)
+            if arr is not None:
+                if np.shape(arr) != (n, *tail):
+                    raise ValueError(f"ParticleState.{name} must have shape {(n, *tail)}, got {np.shape(arr)}")
+                host[name] = np.ascontiguousarray(np.asarray(arr)[order], np.float32)
+        if self.verlet:
+            host.setdefault("vel_m1", host["vel"].copy())
+            host.setdefault("rho_m1", host["rho"].copy())
+        else:
+            host.pop("vel_m1", None)
+            host.pop("rho_m1", None)
+        if self.sps:
+            host.setdefault("tau", np.zeros((n, 6), np.float32))
+        else:
+            host.pop("tau", None)
+        #: Particle arrays on the device (sorted; rows [0, n) valid), by ParticleState field name.
+        self.d: dict[str, Any] = {k: cuda.to_device(v) for k, v in host.items()}
+        # Spare buffers of the permutation (one per array).
+        self._spare = {k: cuda.device_array_like(v) for k, v in self.d.items()}
+        f32, f64 = np.float32, np.float64
+        dev = cuda.device_array
+
+        def zeros(shape: Any, dtype: Any) -> Any:
+            return cuda.to_device(np.zeros(shape, dtype))
+
+        self._x, self._y, self._z = dev(n, f64), dev(n, f64), dev(n, f64)
+        self._vx, self._vy, self._vz = dev(n, f32), dev(n, f32), dev(n, f32)
+        self._press = dev(n, f32)
+        self._ace = zeros((n, 3), f32)
+        self._ar = zeros(n, f32)
+        self._visc = zeros(n, f32)
+        self._shift_sum = zeros((n, 4), f32)
+        self._shift_off = zeros(n, np.uint8)
+        self._shift = zeros((n, 3), f32)
+        self._strain = zeros((n, 6), f32)
+        self._tau_t = zeros((6, n if self.sps else 1), f32)
+        self._out_code = zeros(n, np.uint8)
+        self._cell = zeros(n, np.int64)
+        self._cell_tmp = zeros(n, np.int64)
+        self._perm = zeros(n, np.int64)
+        if not self.verlet:
+            self._pre = {"pos": dev((n, 3), f64), "vel": dev((n, 3), f32), "rho": dev(n, f32)}
+            self._pre_spare = {k: cuda.device_array_like(v) for k, v in self._pre.items()}
+        self._flags = zeros(K.NFLAGS, np.int32)
+        self._gravity = cuda.to_device(np.asarray(self.constants.gravity, f64))
+        self._dom_min = cuda.to_device(np.asarray(self.domain_min, f64))
+        self._dom_max = cuda.to_device(np.asarray(self.domain_max, f64))
+        self._red_part = dev((REDUCTION_BLOCKS, K.RED_COLUMNS), f64)
+        self._red_out = dev((1, K.RED_COLUMNS), f64)
+
+    def _setup_floating(self) -> None:
+        hook = self.floating_update
+        self._fl = None
+        if not self.with_floating or hook is None:
+            return
+        needed = ("advance_bodies", "body_of", "r0", "first_id", "n")
+        missing = [a for a in needed if not hasattr(hook, a)]
+        if missing:
+            raise NotImplementedError(f"GpuSolver runs floating bodies through sphlink.coupling.FloatingCoupling; "
+                                      f"the hook {type(hook).__name__} lacks {', '.join(missing)}")
+        cuda = self.cuda
+        mk = self.d["mk"].copy_to_host()
+        mk_max = int(max(mk.max(initial=0), 0))
+        table = np.asarray(hook.body_of(np.arange(mk_max + 1, dtype=np.int64)), np.int32)
+        nbody = int(hook.n)
+        r0 = np.ascontiguousarray(hook.r0, np.float64)
+        self._fl = {
+            "mk_to_body": cuda.to_device(table),
+            "r0": cuda.to_device(r0 if r0.size else np.zeros((1, 3))),
+            "part": cuda.device_array((WRENCH_CHUNKS, nbody, 6), np.float64),
+            "out": cuda.device_array((nbody, 6), np.float64),
+            "n": nbody,
+        }
+
+    def _options(self) -> tuple[int, ...]:
+        cfg = self.config
+        c = self.constants
+        return (int(cfg.dim), int(cfg.kernel), int(cfg.visco_treatment), int(cfg.density_dt), int(cfg.shifting),
+                int(self.with_floating), int(c.ddt_series is not None))
+
+    def _blocks(self, m: int) -> int:
+        return max(1, (m + self.block_size - 1) // self.block_size)
+
+    def _launch(self, kernel: Any, m: int, *args: Any) -> None:
+        """Run ``kernel`` over ``m`` threads (nothing when m = 0)."""
+        if m > 0:
+            kernel[self._blocks(m), self.block_size](*args)
+
+    # ------------------------------------------------------------------ public
+    @property
+    def state(self) -> ParticleState:
+        """The particles, copied from the device (sorted as on the device; cached until the next step).
+
+        Writing into these arrays does not change the device state.
+        """
+        if self._state_cache is not None and self._state_cache[:2] == (self.nstep, self._version):
+            return self._state_cache[2]
+        n = self.n
+        arrays = {k: v[:n].copy_to_host() for k, v in self.d.items()}
+        st = ParticleState(**{k: arrays.get(k) for k in (*_PARTICLE_FIELDS, "vel_m1", "rho_m1", "tau")})
+        self._state_cache = (self.nstep, self._version, st)
+        return st
+
+    @property
+    def ace(self) -> np.ndarray:
+        """Accelerations of the last interaction (gravity excluded), (n,3) float32 [m/s^2], copied to the host."""
+        return self._ace[:self.n].copy_to_host()
+
+    @property
+    def ar(self) -> np.ndarray:
+        """drho/dt of the last interaction, (n,) float32 [kg/(m^3 s)], copied to the host."""
+        return self._ar[:self.n].copy_to_host()
+
+    @property
+    def nout(self) -> int:
+        """Fluid particles excluded so far (all reasons)."""
+        return self.n_out_pos + self.n_out_rho + self.n_out_move
+
+    @property
+    def n_bound(self) -> int:
+        """Number of fixed and moving boundary particles (they occupy ``[0, n_bound)``)."""
+        return self.nb
+
+    def device_bytes(self) -> int:
+        """Bytes of device memory held by the solver's arrays."""
+        total = 0
+        for v in vars(self).values():
+            if hasattr(v, "nbytes") and hasattr(v, "copy_to_host"):
+                total += int(v.nbytes)
+            elif isinstance(v, dict):
+                total += sum(int(a.nbytes) for a in v.values() if hasattr(a, "copy_to_host"))
+        return total
+
+    def step(self) -> StepInfo:
+        """Advance one time step; return its :class:`~sphlink.sph.solver.StepInfo`.
+
+        Raises:
+            SimulationError: the run blew up (see :mod:`sphlink.sph.solver`).
+        """
+        before = (self.n_out_pos, self.n_out_rho, self.n_out_move)
+        if self.verlet:
+            dt, dt_next = self._step_verlet()
+        else:
+            dt, dt_next = self._step_symplectic()
+        self.time += dt
+        self.nstep += 1
+        self.last_dt = dt
+        return StepInfo(nstep=self.nstep, time=self.time, dt=dt, dt_next=dt_next,
+                        dt_adjusted=self._red.dt_adjusted, n=self.n,
+                        n_fluid=self.n_fluid0 - self.nout,
+                        out_pos=self.n_out_pos - before[0], out_rho=self.n_out_rho - before[1],
+                        out_move=self.n_out_move - before[2], vel_max=self._red.vel_max,
+                        ace_max=self._red.ace_max, visc_dt_max=self._red.visc_dt_max)
+
+    def run_until(self, t_end: float, *, max_steps: int | None = None) -> int:
+        """Step until ``time >= t_end`` [s] (or ``max_steps`` steps); return the number of steps done."""
+        done = 0
+        while self.time < t_end and (max_steps is None or done < max_steps):
+            self.step()
+            done += 1
+        return done
+
+    # ------------------------------------------------------------------ steps
+    def _step_verlet(self) -> tuple[float, float]:
+        cfg = self.config
+        c = self.constants
+        d = self.d
+        n = self.n
+        self.interact()
+        t0 = _time.perf_counter()
+        dt = self._time_step(final=True)
+        transforms = self.motion.transforms(self.time, dt) if self.motion is not None else None
+        use_shift = self._shifting(dt)
+        self._verlet_step += 1
+        if self._verlet_step < cfg.verlet_steps:
+            vel_old, rho_old, dt2 = d["vel_m1"], d["rho_m1"], 2.0 * dt
+        else:
+            vel_old, rho_old, dt2 = d["vel"], d["rho"], dt
+            self._verlet_step = 0
+        vel_new, rho_new = d["vel_m1"], d["rho_m1"]
+        self._launch(K.k_verlet, n, self.nb, n, dt, dt2, self._gravity, cfg.rhop0, cfg.rhop_out_min,
+                     cfg.rhop_out_max, self._dom_min, self._dom_max, c.move_limit, d["pos"], d["vel"], vel_old,
+                     rho_old, self._ar, self._ace, d["ptype"], use_shift, self._shift, vel_new, rho_new,
+                     self._out_code)
+        d["vel_m1"], d["vel"] = d["vel"], vel_new
+        d["rho_m1"], d["rho"] = d["rho"], rho_new
+        self._check_density("Verlet update")
+        self._sync("integration", t0)
+        self._run_floating(dt, "verlet")
+        self._apply_motion(transforms, dt)
+        self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
+        return dt, dt
+
+    def _step_symplectic(self) -> tuple[float, float]:
+        cfg = self.config
+        c = self.constants
+        dt = self.dt_pre
+        transforms = self.motion.transforms(self.time, dt) if self.motion is not None else None
+        self.interact()
+        t0 = _time.perf_counter()
+        dt_p = self._time_step(final=False)
+        d = self.d
+        n = self.n
+        pre = self._pre
+        # Start-of-step copies: swap the current arrays in as the "pre" state and predict into the others.
+        for name in ("pos", "vel", "rho"):
+            d[name], pre[name] = pre[name], d[name]
+        self._launch(K.k_predictor, n, self.nb, n, dt, self._gravity, cfg.rhop0, cfg.rhop_out_min, cfg.rhop_out_max,
+                     self._dom_min, self._dom_max, c.move_limit, pre["pos"], pre["vel"], pre["rho"], self._ar,
+                     self._ace, d["ptype"], d["pos"], d["vel"], d["rho"], self._out_code)
+        self._check_density("Symplectic predictor")
+        self._sync("integration", t0)
+        self._run_floating(0.5 * dt, "predictor")
+        self._divide(sort_bound=False, symplectic_pre=True, t_record=self.time + 0.5 * dt)
+        self.interact()
+        t0 = _time.perf_counter()
+        adjusted_p = self._red.dt_adjusted
+        dt_c = self._time_step(final=True)
+        self._red.dt_adjusted = self._red.dt_adjusted or adjusted_p
+        use_shift = self._shifting(dt)
+        n = self.n
+        pre = self._pre
+        self._launch(K.k_corrector, n, self.nb, n, dt, self._gravity, cfg.rhop0, cfg.rhop_out_min, cfg.rhop_out_max,
+                     self._dom_min, self._dom_max, c.move_limit, pre["pos"], pre["vel"], pre["rho"], self._ar,
+                     self._ace, d["ptype"], use_shift, self._shift, d["pos"], d["vel"], d["rho"], self._out_code)
+        self._check_density("Symplectic corrector")
+        self._sync("integration", t0)
+        self._run_floating(dt, "corrector")
+        self.dt_pre = min(dt_p, dt_c)
+        self._apply_motion(transforms, dt)
+        self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
+        return dt, self.dt_pre
+
+    def _sync(self, timer: str, t0: float) -> None:
+        self.cuda.synchronize()
+        self.timers[timer] += _time.perf_counter() - t0
+
+    # ------------------------------------------------------------------ phases
+    def interact(self) -> None:
+        """Evaluate the interactions of the current state into the device arrays (see ``Solver.interact``)."""
+        t0 = _time.perf_counter()
+        cfg = self.config
+        c = self.constants
+        d = self.d
+        n = self.n
+        g = self._grid
+        if self.sps:
+            self._launch(K.k_transpose_tau, n, d["tau"], n, self._tau_t)
+        self._launch(K.k_prepare, n, d["pos"], d["vel"], d["rho"], n, float(cfg.rhop0), float(cfg.b), self._gamma,
+                     self._x, self._y, self._z, self._vx, self._vy, self._vz, self._press)
+        coefs = c.ddt_series if c.ddt_series is not None else tuple(np.float32(0.0) for _ in range(6))
+        self._launch(self._interact_kernel, n, self.nb, n, c.kernel, c.pair, coefs, g.shape[0], g.shape[1],
+                     g.shape[2], g.search_range, self._cell, self._begin_b, self._begin_f, self._x, self._y, self._z,
+                     self._vx, self._vy, self._vz, d["rho"], self._press, d["mass"], d["ptype"], self._tau_t,
+                     self._ace, self._ar, self._visc, self._shift_sum, self._shift_off, self._strain)
+        if self.sps:
+            self._launch(K.k_sps_tau, n - self.nb, self.nb, n, self._strain, d["rho"], c.pair.spssmag,
+                         c.pair.spsblin, d["tau"])
+        vel_from = 0 if cfg.dt_all_particles else self.nb
+        blocks = self._reduction_blocks(n)
+        K.k_maxima[blocks, K.RED_THREADS](self.nb, n, vel_from, d["vel"], self._ace, self._ar, self._visc,
+                                          self._red_part)
+        v2, a2, cmax, rmax = self._finish_max(blocks, 4)
+        vmax, amax = math.sqrt(v2), math.sqrt(a2)
+        for name, value, key in (("acceleration", amax, "ace"), ("density derivative", rmax, "ar"),
+                                 ("velocity", vmax, "vel"), ("viscous dt term", cmax, "visc")):
+            if not math.isfinite(value):
+                self._raise_nonfinite(name, key)
+        self._red.vel_max, self._red.ace_max, self._red.visc_dt_max = vmax, amax, cmax
+        self.timers["interaction"] += _time.perf_counter() - t0
+
+    @staticmethod
+    def _reduction_blocks(n: int) -> int:
+        return max(1, min(REDUCTION_BLOCKS, (n + K.RED_THREADS - 1) // K.RED_THREADS))
+
+    def _finish_max(self, blocks: int, ncols: int) -> np.ndarray:
+        K.k_max_rows[1, K.RED_THREADS](self._red_part, blocks, ncols, self._red_out)
+        return self._red_out.copy_to_host()[0, :ncols]
+
+    def _raise_nonfinite(self, name: str, key: str) -> None:
+        n = self.n
+        src = {"ace": self._ace, "ar": self._ar, "visc": self._visc}.get(key)
+        arr = (src if src is not None else self.d[key])[:n].copy_to_host()
+        flat = arr.reshape(arr.shape[0], -1)
+        bad = np.nonzero(~np.all(np.isfinite(flat), axis=1))[0]
+        k = int(bad[0]) if bad.size else 0
+        st = self.state
+        kind = ParticleKind(int(st.ptype[k])).name.lower()
+        raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): non-finite {name} "
+                              f"({bad.size} particles), e.g. {kind} particle idp={int(st.idp[k])} at "
+                              f"{st.pos[k].tolist()}")
+
+    def _time_step(self, *, final: bool) -> float:
+        cfg = self.config
+        c = self.constants
+        r = self._red
+        terms = variable_dt(h=cfg.h, cs0=c.cs0, cfl=cfg.cflnumber, ace_max=r.ace_max, vel_max=r.vel_max,
+                            visc_dt_max=r.visc_dt_max, dt_min=c.dt_min, dt_fixed=cfg.dt_fixed)
+        if not math.isfinite(terms.dt):
+            raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): the time step is {terms.dt} "
+                                  f"(AceMax={r.ace_max:g}, VelMax={r.vel_max:g}, ViscDtMax={r.visc_dt_max:g})")
+        r.dt_adjusted = terms.adjusted
+        if terms.adjusted:
+            self.n_dt_adjusted += 1
+            if final and self.n_dt_adjusted >= self._dtmin_warn:
+                _log.warning("%d time steps adjusted to DtMin=%g (t=%g, step %d)", self.n_dt_adjusted,
+                             c.dt_min, self.time, self.nstep + 1)
+                self._dtmin_warn *= _DTMIN_WARN_FACTOR
+        return terms.dt
+
+    def _shifting(self, dt: float) -> bool:
+        cfg = self.config
+        if cfg.shifting == ShiftingMode.NONE:
+            return False
+        n = self.n
+        self._launch(K.k_shifting, n, self.nb, n, dt, cfg.shift_coef * cfg.h, float(cfg.shift_tfs), float(cfg.dim),
+                     self.constants.max_shift, self.d["vel"], self._shift_sum, self._shift_off, self._shift)
+        return True
+
+    def _check_density(self, where: str) -> None:
+        self._launch(K.k_check_density, self.n, self.nb, self.n, self.d["rho"], self.d["ptype"],
+                     np.float32(self.config.rhop_out_max), self._flags)
+        self._check_flags(f"the {where}")
+
+    def _check_flags(self, where: str) -> None:
+        flags = self._flags.copy_to_host()
+        if np.any(flags):
+            names = "; ".join(K.FLAG_NAMES[i] for i in np.nonzero(flags)[0])
+            raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): {names} after {where}")
+
+    def _run_floating(self, dt: float, stage: str) -> None:
+        if self._fl is None:
+            return
+        t0 = _time.perf_counter()
+        hook = self.floating_update
+        fl = self._fl
+        d = self.d
+        n = self.n
+        cuda = self.cuda
+        chunk = max(1, (n - self.nb + WRENCH_CHUNKS - 1) // WRENCH_CHUNKS)
+
+        def force_sums(centers: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            d_centers = cuda.to_device(np.ascontiguousarray(centers, np.float64).reshape(fl["n"], 3))
+            self._launch(K.k_wrench_chunks, WRENCH_CHUNKS, self.nb, n, chunk, self._ace, d["mass"], d["pos"],
+                         d["mk"], fl["mk_to_body"], d_centers, fl["part"])
+            self._launch(K.k_wrench_total, fl["n"] * 6, fl["part"], fl["out"])
+            out = fl["out"].copy_to_host()
+            return out[:, :3].copy(), out[:, 3:].copy()
+
+        new = hook.advance_bodies(self.time, dt, stage, force_sums)
+        rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(fl["n"], 3, 3)
+
+        def dev(a: Any) -> Any:
+            return cuda.to_device(np.ascontiguousarray(a, np.float64).reshape(fl["n"], -1))
+
+        self._launch(K.k_place, n - self.nb, self.nb, n, d["pos"], d["vel"], d["idp"], d["mk"], fl["mk_to_body"],
+                     fl["r0"], int(hook.first_id), dev(new.center), cuda.to_device(np.ascontiguousarray(rot)),
+                     dev(new.vel), dev(new.omega), self._dom_min, self._dom_max, self._flags)
+        self._check_flags(f"the floating update ({stage})")
+        self._sync("other", t0)
+
+    def _apply_motion(self, transforms: list | None, dt: float) -> None:
+        """Move moving boundaries by the step's matrices on the device (sph.md 1.15)."""
+        if not transforms:
+            return
+        t0 = _time.perf_counter()
+        mk_max = max(int(max(np.asarray(mks).max(initial=0) for mks, _ in transforms)), 0)
+        table = np.full(mk_max + 1, -1, np.int32)
+        mats = np.zeros((len(transforms), 4, 4))
+        for k, (mks, mat) in enumerate(transforms):
+            m = np.asarray(mat, np.float64)
+            if m.shape != (4, 4):
+                raise ValueError(f"motion matrix must be 4x4, got shape {m.shape}")
+            mats[k] = m
+            table[np.asarray(mks, np.int64)] = k
+        cuda = self.cuda
+        self._launch(K.k_motion, self.nb, self.nb, self.d["pos"], self.d["vel"], self.d["ptype"], self.d["mk"],
+                     cuda.to_device(table), cuda.to_device(mats), dt, self.config.dim == 2,
+                     self.constants.move_limit, self._dom_min, self._dom_max, self._flags)
+        self._check_flags("the motion update")
+        self._sync("other", t0)
+
+    # ------------------------------------------------------------------ cells
+    def _divide(self, *, sort_bound: bool, symplectic_pre: bool = False, t_record: float = 0.0) -> None:
+        """Sort by cell on the device, moving excluded fluid particles to the end and dropping them."""
+        t0 = _time.perf_counter()
+        cuda = self.cuda
+        n = self.n
+        nb = self.nb
+        blocks = self._reduction_blocks(n)
+        K.k_bbox[blocks, K.RED_THREADS](self.d["pos"], n, self._out_code, self._red_part)
+        box = self._finish_max(blocks, 6)
+        lo, hi = -box[:3], box[3:]
+        if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+            raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): particle positions contain NaN "
+                                  f"or infinity")
+        if self._grid is None or not self._grid.contains(lo, hi):
+            self._grid = make_grid(lo, hi, np.asarray(self.domain_min, np.float64), self.constants.cell_size,
+                                   self.constants.search_range)
+            m = self._grid.ncells
+            self._begin_b = cuda.to_device(np.zeros(m + 2, np.int64))
+            self._begin_f = cuda.to_device(np.zeros(m + 2, np.int64))
+            self._counts = cuda.device_array(m + 1, np.int64)
+            self._offset = cuda.device_array(m + 1, np.int64)
+            self._partial = cuda.device_array((m + 1 + SCAN_CHUNK - 1) // SCAN_CHUNK, np.int64)
+            self.regrids += 1
+            sort_bound = True
+        if nb != getattr(self, "_sorted_nb", -1):
+            sort_bound = True
+        if sort_bound:
+            self._sort_part(0, nb, self._begin_b)
+        else:
+            self._launch(K.k_iota, nb, self._perm, 0, nb)
+        n_keep = self._sort_part(nb, n, self._begin_f)
+        self._sorted_nb = nb
+        self._permute(n, symplectic_pre)
+        if n_keep < n:
+            self._exclude(n_keep, t_record)
+        self._launch(K.k_fill, self.n, self._out_code, self.n, 0)
+        self._version += 1
+        self._sync("neighbours", t0)
+
+    def _sort_part(self, start: int, stop: int, begin: Any) -> int:
+        """Counting sort of ``[start, stop)`` by cell into ``self._perm`` and ``begin``; return the end of the
+        kept particles (the excluded ones, in the extra last bin, follow it)."""
+        g = self._grid
+        m = g.ncells + 1
+        ncx, ncy, ncz = g.shape
+        self._launch(K.k_fill, m, self._counts, m, 0)
+        self._launch(K.k_cells, stop - start, self.d["pos"], start, stop, np.asarray(g.origin, np.float64),
+                     1.0 / g.cell_size, ncx, ncy, ncz, self._out_code, self._cell, self._counts)
+        nchunks = (m + SCAN_CHUNK - 1) // SCAN_CHUNK
+        self._launch(K.k_scan_chunks, nchunks, self._counts, m, SCAN_CHUNK, self._partial)
+        K.k_scan_partials[1, 1](self._partial, nchunks, start)
+        self._launch(K.k_scan_write, nchunks, self._counts, m, SCAN_CHUNK, self._partial, begin, self._offset)
+        self._launch(K.k_scatter, stop - start, self._cell, start, stop, self._offset, self._perm)
+        self._launch(K.k_sort_cells, m, begin, m, self._perm)
+        self._launch(K.k_permute_1d, stop - start, self._cell, self._perm, start, stop, self._cell_tmp)
+        self._launch(K.k_copy, stop - start, self._cell_tmp, start, stop, self._cell)
+        return int(begin[g.ncells:g.ncells + 1].copy_to_host()[0])
+
+    def _permute(self, n: int, symplectic_pre: bool) -> None:
+        """Apply ``self._perm[:n]`` to every particle array (double buffering, no allocation)."""
+        groups = [(self.d, self._spare)]
+        if symplectic_pre:
+            groups.append((self._pre, self._pre_spare))
+        for arrays, spare in groups:
+            for name in list(arrays):
+                src, dst = arrays[name], spare[name]
+                kern = K.k_permute_2d if len(src.shape) == 2 else K.k_permute_1d
+                self._launch(kern, n, src, self._perm, 0, n, dst)
+                arrays[name], spare[name] = dst, src
+
+    def _exclude(self, n_keep: int, t_record: float) -> None:
+        n = self.n
+        d = self.d
+        sl = slice(n_keep, n)
+        code = self._out_code_sorted(n_keep, n)
+        rec = ExcludedParticles(step=self.nstep + 1, time=t_record, idp=d["idp"][sl].copy_to_host(),
+                                pos=d["pos"][sl].copy_to_host(), vel=d["vel"][sl].copy_to_host(),
+                                rho=d["rho"][sl].copy_to_host(), reason=code)
+        self.excluded.append(rec)
+        self.n_out_pos += int(np.count_nonzero(code == OUT_POS))
+        self.n_out_rho += int(np.count_nonzero(code == OUT_RHO))
+        self.n_out_move += int(np.count_nonzero(code == OUT_MOVE))
+        _log.debug("step %d: excluded %d fluid particles (%s)", self.nstep + 1, n - n_keep,
+                   ", ".join(f"{OUT_REASONS[r]}: {int(np.count_nonzero(code == r))}" for r in np.unique(code)))
+        self.n = n_keep
+        if self.n_fluid0 > 0 and self.nout >= self.n_fluid0:
+            raise SimulationError(f"step {self.nstep + 1} (t={t_record:.6g} s): all {self.n_fluid0} fluid particles "
+                                  f"have been excluded (position: {self.n_out_pos}, density: {self.n_out_rho}, "
+                                  f"motion: {self.n_out_move})")
+
+    def _out_code_sorted(self, start: int, stop: int) -> np.ndarray:
+        """Exclusion codes of the sorted particles ``[start, stop)`` (``_out_code`` is in the old order)."""
+        perm = self._perm[start:stop].copy_to_host()
+        code = self._out_code.copy_to_host()
+        return code[perm]

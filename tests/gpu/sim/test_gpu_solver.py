@@ -1,0 +1,115 @@
+"""GPU solver vs CPU solver on tiny cases, through Numba's CUDA simulator (run with NUMBA_ENABLE_CUDASIM=1).
+
+Both solvers call the same per-pair and per-particle helpers; the device path adds its own cell sort,
+reductions, permutations, body force sums and placement. The sort reproduces the CPU's stable counting sort,
+so the particle order must be identical; the values agree to float32 round-off (the simulator evaluates the
+helpers in Python, where ``math.sqrt`` of a float32 is rounded once more than in compiled code).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba import config
+
+from sphlink.run import Simulation
+from sphlink.sph import ParticleKind, make_state
+from sphlink.sph.config import DensityDiffusion, ShiftingMode, StepAlgorithm, ViscosityKind
+from sphlink.sph.gpu import GpuSolver
+from sphlink.sph.solver import Solver
+from tests.sph.tanks import tank_config, tank_state
+
+ROOT = Path(__file__).resolve().parents[3]
+#: Relative tolerance on velocities and densities after a few steps: float32 round-off (eps 6e-8) grown by
+#: a few steps of pair sums; a wrong term would differ by >1e-3.
+REL_TOL = 2e-5
+#: Positions are float64, moved by v dt: the float32 velocity differences times dt.
+POS_TOL = 1e-9
+
+pytestmark = pytest.mark.skipif(not config.ENABLE_CUDASIM, reason="needs NUMBA_ENABLE_CUDASIM=1")
+
+
+def _dam_2d(wall_height: float = 0.15, dp: float = 0.01, **overrides):
+    cfg = tank_config(2, dp, 0.1, **overrides)
+    st = tank_state(cfg, length=0.3, width=0.0, fluid_height=0.1, wall_height=wall_height)
+    keep = ~((st.ptype == ParticleKind.FLUID) & (st.pos[:, 0] > 0.15))
+    return cfg, make_state(st.pos[keep], st.vel[keep], st.rho[keep], st.ptype[keep], st.mass[keep])
+
+
+def _compare(cpu_state, gpu_state, what: str) -> None:
+    assert np.array_equal(cpu_state.idp, gpu_state.idp), f"{what}: particle order differs"
+    assert np.array_equal(cpu_state.ptype, gpu_state.ptype)
+    np.testing.assert_allclose(gpu_state.pos, cpu_state.pos, rtol=0, atol=POS_TOL, err_msg=f"{what}: pos")
+    vscale = float(np.abs(cpu_state.vel).max())
+    np.testing.assert_allclose(gpu_state.vel, cpu_state.vel, rtol=0, atol=REL_TOL * vscale, err_msg=f"{what}: vel")
+    np.testing.assert_allclose(gpu_state.rho, cpu_state.rho, rtol=REL_TOL, err_msg=f"{what}: rho")
+
+
+def _run_pair(cfg, st, steps: int, what: str):
+    cpu = Solver(cfg, st.copy())
+    gpu = GpuSolver(cfg, st.copy(), block_size=64)
+    for k in range(steps):
+        a = cpu.step()
+        b = gpu.step()
+        assert math.isclose(a.dt, b.dt, rel_tol=1e-6), f"{what}: dt of step {k + 1}: cpu {a.dt}, gpu {b.dt}"
+        assert (a.n, a.out_pos, a.out_rho, a.out_move) == (b.n, b.out_pos, b.out_rho, b.out_move)
+    _compare(cpu.state, gpu.state, what)
+    assert cpu.nstep == gpu.nstep == steps and math.isclose(cpu.time, gpu.time, rel_tol=1e-6)
+    return cpu, gpu
+
+
+def test_dam_break_2d_verlet_with_exclusion():
+    cfg, st = _dam_2d(wall_height=0.1, step_algorithm=StepAlgorithm.VERLET)
+    # One fluid particle at the free surface shoots upwards through the domain's top, 0.1 mm above it.
+    fluid = np.nonzero(st.ptype == ParticleKind.FLUID)[0]
+    top = fluid[np.argmax(st.pos[fluid, 2])]
+    st.vel[top] = (0.0, 0.0, 3.0)
+    lo = st.pos.min(axis=0) - 0.05 * cfg.h
+    hi = st.pos.max(axis=0) + 0.05 * cfg.h
+    hi[2] = st.pos[:, 2].max() + 1e-4
+    cfg = dataclasses.replace(cfg, domain_min=tuple(lo), domain_max=tuple(hi))
+    cpu, gpu = _run_pair(cfg, st, 3, "2-D Verlet")
+    assert cpu.nout == gpu.nout == 1
+    assert gpu.excluded[0].idp.tolist() == cpu.excluded[0].idp.tolist() == [int(st.idp[top])]
+    assert gpu.excluded[0].reason.tolist() == cpu.excluded[0].reason.tolist()
+    # The fluid moved: the comparison is not of two copies of the initial state.
+    s = gpu.state
+    assert np.abs(s.vel[s.ptype == ParticleKind.FLUID]).max() > 1e-3
+
+
+def test_dam_break_2d_symplectic_ddt_shifting_sps():
+    cfg, st = _dam_2d(dp=0.0125, step_algorithm=StepAlgorithm.SYMPLECTIC, density_dt=DensityDiffusion.FOURTAKAS,
+                      shifting=ShiftingMode.NOBOUND, visco_treatment=ViscosityKind.LAMINAR_SPS, visco=1e-6)
+    cpu, gpu = _run_pair(cfg, st, 2, "2-D Symplectic DDT+shifting+SPS")
+    np.testing.assert_allclose(gpu.state.tau, cpu.state.tau, rtol=0, atol=REL_TOL * np.abs(cpu.state.tau).max())
+
+
+def _simulations(case: Path, dp: float, steps: int):
+    sims = {dev: Simulation(case, None, dp=dp, device=dev) for dev in ("cpu", "gpu")}
+    for _ in range(steps):
+        for sim in sims.values():
+            sim.solver.step()
+    return sims["cpu"], sims["gpu"]
+
+
+def test_floating_box_2d_symplectic():
+    cpu, gpu = _simulations(ROOT / "examples/floating2d/CaseFloatingBox2D_Def.xml", 0.05, 2)
+    assert isinstance(gpu.solver, GpuSolver)
+    _compare(cpu.solver.state, gpu.solver.state, "2-D floating box")
+    # Body forces summed on the device, body states integrated on the host from them.
+    np.testing.assert_allclose(gpu.coupling.fluid_force, cpu.coupling.fluid_force, rtol=REL_TOL,
+                               atol=REL_TOL * np.abs(cpu.coupling.fluid_force).max())
+    sc, sg = cpu.coupling.engine.state(), gpu.coupling.engine.state()
+    np.testing.assert_allclose(sg.center, sc.center, rtol=0, atol=POS_TOL)
+    np.testing.assert_allclose(sg.vel, sc.vel, rtol=0, atol=REL_TOL * max(np.abs(sc.vel).max(), 1e-3))
+    assert np.abs(sc.vel).max() > 0  # the body is moving
+
+
+def test_dam_break_3d_verlet():
+    cpu, gpu = _simulations(ROOT / "examples/dambreak3d/CaseDambreak3D_Def.xml", 0.08, 2)
+    _compare(cpu.solver.state, gpu.solver.state, "3-D dam break")
+    assert gpu.solver.timers["interaction"] > 0 and gpu.solver.device_bytes() > 0

@@ -18,7 +18,7 @@ import click
 import numpy as np
 
 from sphlink import __version__
-from sphlink.errors import CaseError, SimulationError
+from sphlink.errors import CaseError, DeviceError, SimulationError
 
 __all__ = ["main"]
 
@@ -34,6 +34,9 @@ def _user_errors(fn: Callable[..., Any]) -> Callable[..., Any]:
         except SimulationError as exc:
             click.echo(f"simulation stopped: {exc}", err=True)
             sys.exit(3)
+        except DeviceError as exc:
+            click.echo(str(exc), err=True)
+            sys.exit(2)
 
     return wrapper
 
@@ -141,10 +144,12 @@ def gencase(case: Path, outdir: Path) -> None:
 @click.option("--floating-density", type=click.Choice(["extrapolated", "continuity"]), default="extrapolated",
               show_default=True, help="floating particles' density: extrapolated from the fluid (right buoyancy) "
               "or DualSPHysics' continuity equation")
+@click.option("--device", type=click.Choice(["cpu", "gpu"]), default="cpu", show_default=True,
+              help="run the fluid step on the CPU (Numba) or on an NVIDIA GPU (numba-cuda: pip install sphlink[gpu])")
 @click.option("--no-progress", is_flag=True, help="no progress bar")
 @_user_errors
 def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
-        dp: float | None, cell_mode: str, engine: str, floating_density: str, no_progress: bool) -> None:
+        dp: float | None, cell_mode: str, engine: str, floating_density: str, device: str, no_progress: bool) -> None:
     """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
     from sphlink.case import load_case
     from sphlink.run import Simulation
@@ -154,7 +159,7 @@ def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None,
     from sphlink.sph.config import FloatingDensity
 
     sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, engine=engine,
-                     floating_density=int(FloatingDensity[floating_density.upper()]))
+                     floating_density=int(FloatingDensity[floating_density.upper()]), device=device)
     click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
                f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
     for w in sim.warnings:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -89,7 +90,8 @@ class FloatingCoupling:
         self._trial: BodyStates | None = None
         self.engine_time = 0.0  #: seconds spent in the engine's advance
         self.coupling_time = 0.0  #: seconds spent in the coupling itself (force sums, placement, callbacks)
-        #: called after every engine advance as ``recorder(solver, stage, dt, loads, states)`` (outputs)
+        #: called after every engine advance as ``recorder(step, stage, dt, loads, states)`` (outputs), ``step``
+        #: having the ``time`` [s] at the start of the stage and the completed ``nstep``
         self.recorder: Callable[..., None] | None = None
         self._scaled = [b.force_scale is not None for b in bodies]
 
@@ -122,11 +124,30 @@ class FloatingCoupling:
         engine_before = self.engine_time
         st = solver.state
         body_of = self.body_of(st.mk)
+        new = self.advance_bodies(solver.time, dt, stage,
+                                  lambda centers: body_force_sums(solver.ace, st.mass, st.pos, body_of, centers),
+                                  nstep=solver.nstep)
+        rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(self.n, 3, 3)
+        ace = getattr(solver, "wall_ace", None)
+        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega,
+                    self.body_acc, self.body_alpha, ace if ace is not None and ace.shape[0] == st.n else None)
+        self.coupling_time += (_time.perf_counter() - t_start) - (self.engine_time - engine_before)
+
+    def advance_bodies(self, time: float, dt: float, stage: str,
+                       force_sums: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
+                       nstep: int = 0) -> BodyStates:
+        """Advance the bodies over one hook stage and return their new states (the particles are not moved).
+
+        ``force_sums(centers)`` returns the fluid force (B,3) [N] and torque (B,3) [N m] about ``centers``
+        (B,3) [m]; the CPU hook sums on the host, the GPU solver on the device.
+        """
+        import time as _time
+
         committed = self.engine.state()
         if stage in ("verlet", "predictor"):
-            self._external(solver.time, dt if stage == "verlet" else 2 * dt, committed)
+            self._external(time, dt if stage == "verlet" else 2 * dt, committed)
         ref = self._trial if (stage == "corrector" and self._trial is not None) else committed
-        ff, tf = body_force_sums(solver.ace, st.mass, st.pos, body_of, ref.center)
+        ff, tf = force_sums(ref.center)
         self.fluid_force, self.fluid_torque = ff, tf
         loads = BodyLoads(force=ff + self.ext_force + self.mass[:, None] * self.gravity[None, :],
                           torque=tf + self.ext_torque)
@@ -134,18 +155,14 @@ class FloatingCoupling:
         if any(self._scaled):  # <scaleforce>: factors on each component of the total linear force
             for i, b in enumerate(self.system.floating):
                 if self._scaled[i]:
-                    loads.force[i] *= series_value(b.force_scale, solver.time)
+                    loads.force[i] *= series_value(b.force_scale, time)
         t0 = _time.perf_counter()
-        new = self.engine.advance(solver.time, dt, loads, commit=stage != "predictor")
+        new = self.engine.advance(time, dt, loads, commit=stage != "predictor")
         self.engine_time += _time.perf_counter() - t0
         self._trial = new if stage == "predictor" else None
-        rot = np.array([quat_to_matrix(q) for q in new.quat]).reshape(self.n, 3, 3)
         # body accelerations over this stage: the extrapolated floating density uses them (sphlink.sph.boundary)
-        acc = (new.vel - committed.vel) / dt
-        alpha = (new.omega - committed.omega) / dt
-        ace = getattr(solver, "wall_ace", None)
-        place_rigid(st.pos, st.vel, st.idp, body_of, self.r0, self.first_id, new.center, rot, new.vel, new.omega,
-                    acc, alpha, ace if ace is not None and ace.shape[0] == st.n else None)
+        self.body_acc = (new.vel - committed.vel) / dt
+        self.body_alpha = (new.omega - committed.omega) / dt
         if self.recorder is not None:
-            self.recorder(solver, stage, dt, self.last_loads, new)
-        self.coupling_time += (_time.perf_counter() - t_start) - (self.engine_time - engine_before)
+            self.recorder(SimpleNamespace(time=time, nstep=nstep), stage, dt, self.last_loads, new)
+        return new

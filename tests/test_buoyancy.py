@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.optimize import curve_fit
 
+from sphlink.measure import column_top_level, fit_damped_oscillation
 from sphlink.run import Simulation
 from sphlink.sph.config import FloatingDensity
 
@@ -35,16 +35,10 @@ def heave_only_2d(tmp_path: Path) -> Path:
 
 
 def far_water_level(sim: Simulation, centre: np.ndarray, dist: float) -> float:
-    """Median over the columns farther than ``dist`` from the body of the top fluid particle, + dp/2."""
+    """Water level from the fluid columns farther than ``dist`` [m] from the body (x and y)."""
     st = sim.solver.state
-    dp = sim.config.dp
-    fl = st.ptype == 3
-    far = fl & (np.max(np.abs(st.pos[:, :2] - centre[:2]), axis=1) > dist)
-    keys = np.round(st.pos[far, :2] / dp).astype(np.int64)
-    _, inv = np.unique(keys, axis=0, return_inverse=True)
-    top = np.full(inv.max() + 1, -np.inf)
-    np.maximum.at(top, inv.ravel(), st.pos[far, 2])
-    return float(np.median(top)) + dp / 2
+    far = (st.ptype == 3) & (np.max(np.abs(st.pos[:, :2] - centre[:2]), axis=1) > dist)
+    return column_top_level(st.pos, sim.config.dp, far)
 
 
 def settle(sim: Simulation, t_end: float, dist: float) -> tuple[float, float, float]:
@@ -60,14 +54,9 @@ def settle(sim: Simulation, t_end: float, dist: float) -> tuple[float, float, fl
             c = sim.bodies.center[0]
             rec.append((sim.solver.time, c[2], far_water_level(sim, c, dist)))
     t, z, s = np.array(rec).T
-
-    def damped(t, c, a, lam, w, ph):
-        return c + a * np.exp(-lam * t) * np.cos(w * t + ph)
-
     m = t > 0.3
-    w0 = 2 * np.pi / (2 * np.pi * np.sqrt(height / 9.81))  # rough heave frequency
-    popt, _ = curve_fit(damped, t[m], z[m], p0=[z[m].mean(), z[m].max() - z[m].mean(), 0.5, w0, 0.0], maxfev=20000)
-    return float(popt[0]), float(s[t > t_end - 2.0].mean()), height
+    fit = fit_damped_oscillation(t[m], z[m], omega_guess=np.sqrt(9.81 / height))  # rough heave frequency
+    return fit["x_eq"], float(s[t > t_end - 2.0].mean()), height
 
 
 def draft_error(z_eq: float, level: float, height: float) -> float:

@@ -29,7 +29,8 @@ from scipy.spatial import cKDTree
 from sphlink.sph.eos import compute_pressure
 from sphlink.sph.kernels import kernel_constants, wendland_w
 
-__all__ = ["interpolate", "surface_along_line", "front_position", "load_run", "read_particles", "RunOutput"]
+__all__ = ["interpolate", "surface_along_line", "front_position", "load_run", "read_particles", "RunOutput",
+           "column_top_level", "fit_damped_oscillation"]
 
 
 @njit(cache=True)
@@ -126,6 +127,56 @@ class RunOutput:
 
     times: np.ndarray
     files: tuple[Path, ...]
+
+
+def column_top_level(pos: np.ndarray, dp: float, select: np.ndarray | None = None) -> float:
+    """Still-water level [m]: median over the particle columns (x, y lattice bins of size dp) of the top
+    particle's z, plus dp/2 (the top particle stands for the layer of water dp/2 above it).
+
+    Args:
+        pos: (n, 3) positions of fluid particles [m].
+        dp: particle spacing [m].
+        select: optional boolean mask of the particles to use (e.g. far from a floating body).
+    """
+    p = pos if select is None else pos[select]
+    if len(p) == 0:
+        raise ValueError("no particles selected for the water level")
+    keys = np.round(p[:, :2] / dp).astype(np.int64)
+    _, inv = np.unique(keys, axis=0, return_inverse=True)
+    top = np.full(int(inv.max()) + 1, -np.inf)
+    np.maximum.at(top, inv.ravel(), p[:, 2])
+    return float(np.median(top)) + dp / 2
+
+
+def fit_damped_oscillation(t: np.ndarray, x: np.ndarray, omega_guess: float) -> dict[str, float]:
+    """Least-squares fit ``x(t) = x_eq + A e^(-λ t) cos(ω t + φ)`` (scipy ``curve_fit``).
+
+    Returns a dict with ``x_eq`` (equilibrium, units of x), ``amplitude``, ``decay`` λ [1/s], ``omega`` ω
+    [rad/s] and ``phase`` φ [rad]. ``omega_guess`` [rad/s] starts the fit (within a factor ~1.5 of the truth).
+    """
+    from scipy.optimize import curve_fit
+
+    t = np.asarray(t, float)
+    x = np.asarray(x, float)
+
+    def model(t, c, a, lam, w, ph):
+        return c + a * np.exp(-lam * t) * np.cos(w * t + ph)
+
+    best = None
+    for ph in (0.0, np.pi / 2, np.pi, 3 * np.pi / 2):
+        try:
+            popt, _ = curve_fit(model, t, x, p0=[x.mean(), np.ptp(x) / 2, 0.3, omega_guess, ph], maxfev=20000)
+        except RuntimeError:
+            continue
+        res = float(np.sum((model(t, *popt) - x) ** 2))
+        if best is None or res < best[0]:
+            best = (res, popt)
+    if best is None:
+        raise RuntimeError("the damped-oscillation fit did not converge")
+    c, a, lam, w, ph = best[1]
+    if a < 0:
+        a, ph = -a, ph + np.pi
+    return {"x_eq": float(c), "amplitude": float(a), "decay": float(lam), "omega": float(abs(w)), "phase": float(ph)}
 
 
 def load_run(outdir: str | Path) -> RunOutput:

@@ -279,3 +279,14 @@ def test_pointline_loop_is_a_clear_error():
     pl = Link("pointline", "p", body1=0, point=np.zeros(3), axis=np.array([1.0, 0, 0]), stiffness=K(0), damping=K(0))
     with pytest.raises(MultibodyModelError, match="loop"):
         make([a], [hinge, pl])
+
+
+def test_coulomb_damper_reports_fc_while_sliding():
+    m, fc = 1.0, 2.0
+    damper = Link("coulombdamping", "damper", body1=1, body2=0, point=np.array([0.0, 0, 0]),
+                  point2=np.array([-2.0, 0, 0]), coulomb_force=fc, rest_length=2.0)
+    e = make([anchor(), body(mass=m, tdof=(1, 0, 0), rdof=(0, 0, 0), v0=(1.0, 0, 0))], [damper])
+    run(e, 0.1, 1e-3, gravity=np.zeros(3))
+    # sliding away from the anchor (dL/dt > 0): the damper pulls back with Fc
+    assert e.state().vel[0, 0] == pytest.approx(1.0 - fc / m * 0.1, rel=1e-3)
+    np.testing.assert_allclose(e.report()["link_force"][0], [-fc, 0, 0], rtol=1e-3)

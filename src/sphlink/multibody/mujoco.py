@@ -517,17 +517,27 @@ class MujocoEngine:
         d.xfrc_applied[self._float_bid, 3:] = tq
         imposed = self._impose_velocities(t)
         mujoco.mj_step(m, d)
+        self._friction = self._tendon_friction()  # before the efc arrays are rebuilt below
         if imposed:
             self._impose_velocities(t + dt)
-        mujoco.mj_kinematics(m, d)
-        mujoco.mj_comPos(m, d)
-        mujoco.mj_comVel(m, d)
+        # positions, tendon lengths and velocities at the new state (mj_step leaves them at the old one)
+        mujoco.mj_fwdPosition(m, d)
+        mujoco.mj_fwdVelocity(m, d)
         new = self._read_states()
         if commit:
             self._paused = False
             self._report = self._make_report(loads)
             self._commit_save()
         return new
+
+    def _tendon_friction(self) -> dict[int, float]:
+        """Dry-friction force of each tendon with frictionloss in the last step (constraint force, N)."""
+        d = self.data
+        out: dict[int, float] = {}
+        sel = np.nonzero(d.efc_type == mujoco.mjtConstraint.mjCNSTR_FRICTION_TENDON)[0]
+        for r in sel:
+            out[int(d.efc_id[r])] = out.get(int(d.efc_id[r]), 0.0) + float(d.efc_force[r])
+        return out
 
     def _make_report(self, loads: BodyLoads) -> dict[str, np.ndarray]:
         """Applied loads and the force/torque of each link (world frame; the spring/damper part only, 0 for pure
@@ -549,9 +559,8 @@ class MujocoEngine:
                     cc = lk.damping.at(t) if lk.damping else 0.0
                     fs = -kk * (d.ten_length[tid] - lk.rest_length) - cc * d.ten_velocity[tid]
                 else:
-                    rows = np.nonzero((d.efc_type == mujoco.mjtConstraint.mjCNSTR_FRICTION_TENDON)
-                                      & (d.efc_id == tid))[0]
-                    fs = float(d.efc_force[rows].sum()) if len(rows) else 0.0
+                    # the constraint force acts on the tendon length: F along u (sign as the spring's)
+                    fs = getattr(self, "_friction", {}).get(tid, 0.0)
                 lf[k] = fs * u
             elif lk.name in self._link_joints:
                 kk = lk.stiffness.at(t) if lk.stiffness else 0.0

@@ -45,44 +45,53 @@ def extrapolated_wall_pressure(sum_w, sum_pw, srx, sry, srz, gx, gy, gz, ax, ay,
     return max(p, 0.0)
 
 
+@njit(inline="always", fastmath=FASTMATH)
+def extrapolate_floating_at(i, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
+                            gx, gy, gz, rhop0, b, gamma):
+    """Set ``rho[i]`` of floating particle ``i`` to the density of Adami's extrapolated pressure from its fluid
+    neighbours (module docstring), or to ``rhop0`` without any. The per-particle step of
+    :func:`extrapolate_floating_density`, shared with the GPU kernel (``sphlink.sph.gpu.kernels``)."""
+    x0, x1, y0, y1, z0, z1 = cell_search_box(cell[i], ncx, ncy, ncz, srange)
+    size2 = kc.kernel_size2
+    sum_w = 0.0
+    sum_pw = 0.0
+    srx = 0.0
+    sry = 0.0
+    srz = 0.0
+    for zz in range(z0, z1 + 1):
+        for yy in range(y0, y1 + 1):
+            row = ncx * (yy + ncy * zz)
+            for j in range(begin_f[row + x0], begin_f[row + x1 + 1]):
+                if ptype[j] != _FLUID:
+                    continue
+                dx = pos[i, 0] - pos[j, 0]
+                dy = pos[i, 1] - pos[j, 1]
+                dz = pos[i, 2] - pos[j, 2]
+                rr2 = dx * dx + dy * dy + dz * dz
+                if rr2 > size2:
+                    continue
+                w = np.float64(kernel_w(kind, np.float32(rr2), kc))
+                rj = np.float64(rho[j])
+                sum_w += w
+                sum_pw += tait_pressure(rj, rhop0, b, gamma) * w
+                srx += rj * dx * w
+                sry += rj * dy * w
+                srz += rj * dz * w
+    if sum_w > 0.0:
+        p = extrapolated_wall_pressure(sum_w, sum_pw, srx, sry, srz, gx, gy, gz,
+                                       wall_ace[i, 0], wall_ace[i, 1], wall_ace[i, 2])
+        rho[i] = np.float32(tait_density(p, rhop0, b, gamma))
+    else:
+        rho[i] = np.float32(rhop0)
+
+
 @njit(parallel=True, cache=True, fastmath=FASTMATH)
 def extrapolate_floating_density(nb, n, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
                                  gravity, rhop0, b, gamma):
     """Overwrite ``rho`` of the floating particles in ``[nb, n)`` with the density of Adami's extrapolated
     pressure (module docstring). ``wall_ace`` (n,3) float32: rigid-body acceleration of each particle [m/s^2]."""
     gx, gy, gz = gravity[0], gravity[1], gravity[2]
-    size2 = kc.kernel_size2
     for i in prange(nb, n):
-        if ptype[i] != _FLOATING:
-            continue
-        x0, x1, y0, y1, z0, z1 = cell_search_box(cell[i], ncx, ncy, ncz, srange)
-        sum_w = 0.0
-        sum_pw = 0.0
-        srx = 0.0
-        sry = 0.0
-        srz = 0.0
-        for zz in range(z0, z1 + 1):
-            for yy in range(y0, y1 + 1):
-                row = ncx * (yy + ncy * zz)
-                for j in range(begin_f[row + x0], begin_f[row + x1 + 1]):
-                    if ptype[j] != _FLUID:
-                        continue
-                    dx = pos[i, 0] - pos[j, 0]
-                    dy = pos[i, 1] - pos[j, 1]
-                    dz = pos[i, 2] - pos[j, 2]
-                    rr2 = dx * dx + dy * dy + dz * dz
-                    if rr2 > size2:
-                        continue
-                    w = np.float64(kernel_w(kind, np.float32(rr2), kc))
-                    rj = np.float64(rho[j])
-                    sum_w += w
-                    sum_pw += tait_pressure(rj, rhop0, b, gamma) * w
-                    srx += rj * dx * w
-                    sry += rj * dy * w
-                    srz += rj * dz * w
-        if sum_w > 0.0:
-            p = extrapolated_wall_pressure(sum_w, sum_pw, srx, sry, srz, gx, gy, gz,
-                                           wall_ace[i, 0], wall_ace[i, 1], wall_ace[i, 2])
-            rho[i] = np.float32(tait_density(p, rhop0, b, gamma))
-        else:
-            rho[i] = np.float32(rhop0)
+        if ptype[i] == _FLOATING:
+            extrapolate_floating_at(i, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
+                                    gx, gy, gz, rhop0, b, gamma)

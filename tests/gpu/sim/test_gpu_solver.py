@@ -18,7 +18,7 @@ from numba import config
 
 from sphlink.run import Simulation
 from sphlink.sph import ParticleKind, make_state
-from sphlink.sph.config import DensityDiffusion, ShiftingMode, StepAlgorithm, ViscosityKind
+from sphlink.sph.config import DensityDiffusion, FloatingDensity, ShiftingMode, StepAlgorithm, ViscosityKind
 from sphlink.sph.gpu import GpuSolver
 from sphlink.sph.solver import Solver
 from tests.sph.tanks import tank_config, tank_state
@@ -88,18 +88,39 @@ def test_dam_break_2d_symplectic_ddt_shifting_sps():
     np.testing.assert_allclose(gpu.state.tau, cpu.state.tau, rtol=0, atol=REL_TOL * np.abs(cpu.state.tau).max())
 
 
-def _simulations(case: Path, dp: float, steps: int):
-    sims = {dev: Simulation(case, None, dp=dp, device=dev) for dev in ("cpu", "gpu")}
+def _simulations(case: Path, dp: float, steps: int, **options):
+    sims = {dev: Simulation(case, None, dp=dp, device=dev, **options) for dev in ("cpu", "gpu")}
     for _ in range(steps):
         for sim in sims.values():
             sim.solver.step()
     return sims["cpu"], sims["gpu"]
 
 
-def test_floating_box_2d_symplectic():
-    cpu, gpu = _simulations(ROOT / "examples/floating2d/CaseFloatingBox2D_Def.xml", 0.05, 2)
+@pytest.mark.parametrize("mode", [FloatingDensity.EXTRAPOLATED, FloatingDensity.CONTINUITY], ids=lambda m: m.name)
+def test_floating_box_2d_symplectic(mode):
+    cpu, gpu = _simulations(ROOT / "examples/floating2d/CaseFloatingBox2D_Def.xml", 0.05, 2,
+                            floating_density=int(mode))
     assert isinstance(gpu.solver, GpuSolver)
-    _compare(cpu.solver.state, gpu.solver.state, "2-D floating box")
+    what = f"2-D floating box ({mode.name})"
+    st_c, st_g = cpu.solver.state, gpu.solver.state
+    _compare(st_c, st_g, what)
+    np.testing.assert_array_equal(st_g.mass, st_c.mass, err_msg=f"{what}: mass")
+    floating = st_c.ptype == ParticleKind.FLOATING
+    # Rigid-body accelerations written by the placement (device) and the hook (host), permuted with the particles.
+    ace_c, ace_g = cpu.solver.wall_ace, gpu.solver.wall_ace
+    np.testing.assert_allclose(ace_g, ace_c, rtol=0, atol=REL_TOL * np.abs(ace_c).max(), err_msg=f"{what}: wall_ace")
+    assert np.abs(ace_c[floating]).max() > 0 and not np.any(ace_c[~floating])
+    if mode == FloatingDensity.EXTRAPOLATED:
+        assert np.all(st_c.mass[floating] == np.float32(cpu.config.massfluid))
+    # One more evaluation: EXTRAPOLATED overwrites the floating densities from the fluid pressure first.
+    rho_before = st_c.rho.copy()  # the CPU state is live
+    cpu.solver.interact()
+    gpu.solver.interact()
+    rc, rg = cpu.solver.state.rho, gpu.solver.state.rho
+    np.testing.assert_allclose(rg, rc, rtol=REL_TOL, err_msg=f"{what}: rho after interact")
+    np.testing.assert_allclose(gpu.solver.ace, cpu.solver.ace, rtol=0, atol=REL_TOL * np.abs(cpu.solver.ace).max())
+    changed = not np.array_equal(rc[floating], rho_before[floating])
+    assert changed == (mode == FloatingDensity.EXTRAPOLATED), f"{what}: floating densities changed: {changed}"
     # Body forces summed on the device, body states integrated on the host from them.
     np.testing.assert_allclose(gpu.coupling.fluid_force, cpu.coupling.fluid_force, rtol=REL_TOL,
                                atol=REL_TOL * np.abs(cpu.coupling.fluid_force).max())

@@ -8,8 +8,9 @@ numba-cuda compiles for the device (``@njit`` functions called from a CUDA kerne
   ``diffusion``; gather over the neighbour cells as contiguous cell ranges, no atomics;
 - integrators: ``verlet_*_at``, ``predictor_*_at``, ``corrector_*_at``, ``shifting_at``
   (:mod:`sphlink.sph.integrators`); pressure: ``tait_pressure``; SPS stress: ``sps_tau``;
-- cells: ``cell_of`` (:mod:`sphlink.sph.cells`); floating bodies: ``add_particle_wrench`` and
-  ``place_particle`` (:mod:`sphlink.sph.floating`).
+- cells: ``cell_of`` (:mod:`sphlink.sph.cells`); floating bodies: ``add_particle_wrench``, ``place_particle``
+  and ``rigid_acceleration`` (:mod:`sphlink.sph.floating`), and the extrapolated floating density
+  ``extrapolate_floating_at`` (:mod:`sphlink.sph.boundary`).
 
 What is device-specific is only the parallel plumbing: the counting sort by cell (histogram with atomics,
 chunked prefix sum, scatter with atomics, then an insertion sort of each cell's slice by the old index, so the
@@ -27,6 +28,7 @@ import math
 import numpy as np
 from numba import config, cuda, float64, njit
 
+from sphlink.sph import boundary as _boundary
 from sphlink.sph import cells as _cells
 from sphlink.sph import eos as _eos
 from sphlink.sph import floating as _floating
@@ -56,6 +58,8 @@ cell_of = _device(_cells.cell_of)
 tait_pressure = _device(_eos.tait_pressure)
 add_particle_wrench = _device(_floating.add_particle_wrench)
 place_particle = _device(_floating.place_particle)
+rigid_acceleration = _device(_floating.rigid_acceleration)
+extrapolate_floating_at = _device(_boundary.extrapolate_floating_at)
 verlet_bound_at = _device(_integrators.verlet_bound_at)
 verlet_fluid_at = _device(_integrators.verlet_fluid_at)
 predictor_bound_at = _device(_integrators.predictor_bound_at)
@@ -300,6 +304,17 @@ def k_prepare(pos, vel, rho, n, rhop0, b, gamma, x, y, z, vx, vy, vz, press):
         press[i] = np.float32(tait_pressure(float64(rho[i]), rhop0, b, gamma))
 
 
+@cuda.jit
+def k_extrapolate_floating(nb, n, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
+                           gravity, rhop0, b, gamma):
+    """Density of the floating particles in ``[nb, n)`` from Adami's extrapolated pressure
+    (``boundary.extrapolate_floating_density``); the other particles are left alone."""
+    i = cuda.grid(1) + nb
+    if i < n and ptype[i] == _FLOATING:
+        extrapolate_floating_at(i, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
+                                gravity[0], gravity[1], gravity[2], rhop0, b, gamma)
+
+
 _INTERACTION_KERNELS: dict[tuple[int, ...], object] = {}
 
 
@@ -480,13 +495,18 @@ def k_wrench_total(part, out):
 
 
 @cuda.jit
-def k_place(nb, n, pos, vel, idp, mk, mk_to_body, r0, first_id, centers, rot, v, w, dom_min, dom_max, flags):
-    """Rigid placement of the floating particles (``floating.place_particle``) and their checks."""
+def k_place(nb, n, pos, vel, idp, mk, mk_to_body, r0, first_id, centers, rot, v, w, acc, alpha, wall_ace,
+            dom_min, dom_max, flags):
+    """Rigid placement of the floating particles (``floating.place_particle``), their rigid-body acceleration
+    into ``wall_ace`` (``floating.rigid_acceleration``; ``acc``, ``alpha`` (B,3) body accelerations) and their
+    checks."""
     i = cuda.grid(1) + nb
     if i < n:
         k = _body(mk, i, mk_to_body)
         if k >= 0:
-            place_particle(i, k, int(idp[i]) - first_id, pos, vel, r0, centers, rot, v, w)
+            j = int(idp[i]) - first_id
+            place_particle(i, k, j, pos, vel, r0, centers, rot, v, w)
+            rigid_acceleration(i, k, j, r0, rot, w, acc, alpha, wall_ace)
             if not _inside(pos, i, dom_min, dom_max):
                 flags[FLAG_FLOAT_OUT] = 1
             if not (math.isfinite(vel[i, 0]) and math.isfinite(vel[i, 1]) and math.isfinite(vel[i, 2])):

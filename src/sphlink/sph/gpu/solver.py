@@ -15,7 +15,11 @@ simulator).
 
 Floating bodies: the hook must be a :class:`sphlink.coupling.FloatingCoupling` (or provide its
 ``advance_bodies``, ``body_of``, ``r0``, ``first_id`` and ``n``): the force sums and the rigid placement run
-on the device, the body dynamics on the host.
+on the device, the body dynamics on the host. With ``floating_density = EXTRAPOLATED`` (the default) the
+floating particles get the SPH mass ``massfluid`` and, before every interaction, the density of the pressure
+extrapolated from the fluid (:mod:`sphlink.sph.boundary`), which uses each particle's rigid-body acceleration:
+a device array permuted with the particles and written by the placement kernel from the coupling's
+``body_acc`` and ``body_alpha`` (zero without them).
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ import numpy as np
 from sphlink.errors import SimulationError
 from sphlink.multibody.interface import quat_to_matrix
 from sphlink.sph.cells import CellGrid, make_grid
-from sphlink.sph.config import ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
+from sphlink.sph.config import FloatingDensity, ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
 from sphlink.sph.constants import DerivedConstants, derive_constants
 from sphlink.sph.gpu import kernels as K
 from sphlink.sph.gpu._device import require_cuda
@@ -128,6 +132,8 @@ class GpuSolver:
         self.n_fluid0 = int(np.count_nonzero(st.ptype == ParticleKind.FLUID))
         self.with_floating = bool(np.any(st.ptype == ParticleKind.FLOATING))
         self.has_moving = bool(np.any(st.ptype == ParticleKind.MOVING))
+        self.extrapolate_floating = (self.with_floating
+                                     and self.config.floating_density == FloatingDensity.EXTRAPOLATED)
         host = {
             "pos": np.ascontiguousarray(st.pos[order], np.float64),
             "vel": np.ascontiguousarray(st.vel[order], np.float32),
@@ -137,6 +143,8 @@ class GpuSolver:
             "idp": np.ascontiguousarray(st.idp[order], np.uint32),
             "mass": np.ascontiguousarray(st.mass[order], np.float32),
         }
+        if self.extrapolate_floating:  # as Solver._setup_arrays: the fluid-equivalent SPH mass
+            host["mass"][host["ptype"] == ParticleKind.FLOATING] = np.float32(self.config.massfluid)
         for name, tail in (("vel_m1", (3,)), ("rho_m1", ()), ("tau", (6,))):
             arr = getattr(st, name)
             if arr is not None:
@@ -181,6 +189,10 @@ class GpuSolver:
         if not self.verlet:
             self._pre = {"pos": dev((n, 3), f64), "vel": dev((n, 3), f32), "rho": dev(n, f32)}
             self._pre_spare = {k: cuda.device_array_like(v) for k, v in self._pre.items()}
+        #: Per-particle arrays outside ParticleState, permuted with the particles: the rigid-body acceleration
+        #: ``wall_ace`` (n,3) float32 [m/s^2] of each particle (floating bodies only; see Solver.wall_ace).
+        self._aux: dict[str, Any] = {"wall_ace": zeros((n, 3), f32)} if self.with_floating else {}
+        self._aux_spare = {k: cuda.device_array_like(v) for k, v in self._aux.items()}
         self._flags = zeros(K.NFLAGS, np.int32)
         self._gravity = cuda.to_device(np.asarray(self.constants.gravity, f64))
         self._dom_min = cuda.to_device(np.asarray(self.domain_min, f64))
@@ -250,6 +262,14 @@ class GpuSolver:
     def ar(self) -> np.ndarray:
         """drho/dt of the last interaction, (n,) float32 [kg/(m^3 s)], copied to the host."""
         return self._ar[:self.n].copy_to_host()
+
+    @property
+    def wall_ace(self) -> np.ndarray:
+        """Rigid-body acceleration of each particle, (n,3) float32 [m/s^2], copied to the host (zeros for
+        non-floating particles; see ``Solver.wall_ace``)."""
+        if "wall_ace" not in self._aux:
+            return np.zeros((self.n, 3), np.float32)
+        return self._aux["wall_ace"][:self.n].copy_to_host()
 
     @property
     def nout(self) -> int:
@@ -386,6 +406,12 @@ class GpuSolver:
         g = self._grid
         if self.sps:
             self._launch(K.k_transpose_tau, n, d["tau"], n, self._tau_t)
+        if self.extrapolate_floating:
+            self._launch(K.k_extrapolate_floating, n - self.nb, self.nb, n, d["pos"], d["rho"], d["ptype"],
+                         self._aux["wall_ace"], self._cell, self._begin_f, g.shape[0], g.shape[1], g.shape[2],
+                         g.search_range, int(cfg.kernel), c.kernel, self._gravity, float(cfg.rhop0), float(cfg.b),
+                         float(cfg.gamma))
+            self._version += 1  # the floating densities changed: a cached ``state`` is stale
         self._launch(K.k_prepare, n, d["pos"], d["vel"], d["rho"], n, float(cfg.rhop0), float(cfg.b), self._gamma,
                      self._x, self._y, self._z, self._vx, self._vy, self._vz, self._press)
         coefs = c.ddt_series if c.ddt_series is not None else tuple(np.float32(0.0) for _ in range(6))
@@ -493,9 +519,14 @@ class GpuSolver:
         def dev(a: Any) -> Any:
             return cuda.to_device(np.ascontiguousarray(a, np.float64).reshape(fl["n"], -1))
 
+        # Body accelerations of this stage (FloatingCoupling.advance_bodies) for the particles' wall_ace.
+        acc, alpha = getattr(hook, "body_acc", None), getattr(hook, "body_alpha", None)
+        zero = np.zeros((fl["n"], 3))
         self._launch(K.k_place, n - self.nb, self.nb, n, d["pos"], d["vel"], d["idp"], d["mk"], fl["mk_to_body"],
                      fl["r0"], int(hook.first_id), dev(new.center), cuda.to_device(np.ascontiguousarray(rot)),
-                     dev(new.vel), dev(new.omega), self._dom_min, self._dom_max, self._flags)
+                     dev(new.vel), dev(new.omega), dev(zero if acc is None else acc),
+                     dev(zero if alpha is None else alpha), self._aux["wall_ace"], self._dom_min, self._dom_max,
+                     self._flags)
         self._check_flags(f"the floating update ({stage})")
         self._sync("other", t0)
 
@@ -581,7 +612,7 @@ class GpuSolver:
 
     def _permute(self, n: int, symplectic_pre: bool) -> None:
         """Apply ``self._perm[:n]`` to every particle array (double buffering, no allocation)."""
-        groups = [(self.d, self._spare)]
+        groups = [(self.d, self._spare), (self._aux, self._aux_spare)]
         if symplectic_pre:
             groups.append((self._pre, self._pre_spare))
         for arrays, spare in groups:

@@ -154,6 +154,9 @@ class Simulation:
                                    mk=np.array(p.mk, dtype=np.int32), idp=np.array(p.idp, dtype=np.uint32),
                                    mass=p.mass())
         self.motion = CaseMotion(self.case) if self.case.motion else None
+        self.waves = self._wave_motion()
+        if self.waves is not None:
+            self.motion = self.waves
         self.coupling: FloatingCoupling | None = None
         if p.floatings:
             from sphlink.multibody.rigid import RigidEngine
@@ -163,6 +166,8 @@ class Simulation:
                                              p.idp, p.mk, callback=callback)
         self.solver = Solver(self.config, self.state, motion=self.motion,
                              floating_update=self.coupling)
+        if self.waves is not None:
+            self.waves.attach(self.solver)
         self.tmax = float(self.case.parameters["TimeMax"] if tmax is None else tmax)
         self.tout = float(self.case.parameters["TimeOut"] if tout is None else tout)
         if not self.tout > 0:
@@ -176,6 +181,18 @@ class Simulation:
         self._body_rows: list[dict[str, float]] = []
         self._stop = False
         self.t_output = 0.0
+
+    def _wave_motion(self):
+        """The case's motion with its wave paddles (:class:`~sphlink.waves.provider.WaveMotion`), or None."""
+        from sphlink.waves.provider import WaveMotion, wave_paddles_of
+
+        paddles = wave_paddles_of(self.case)
+        if not paddles:
+            return None
+        c, cfg, p = self.particles.constants, self.config, self.particles
+        return WaveMotion(paddles, self.case.mkconfig.mk_of_bound, self.motion, float(np.linalg.norm(c.gravity)),
+                          pos=p.pos, mk=p.mk, h=c.h, dp=c.dp, dim=c.dim, massfluid=c.massfluid,
+                          zlimits=(cfg.domain_min[2], cfg.domain_max[2]))
 
     # ------------------------------------------------------------------ outputs
     def _pressure(self, rho: np.ndarray) -> np.ndarray:
@@ -198,6 +215,8 @@ class Simulation:
             write_pvd(self.outdir / f"{self.case.name}.pvd", self._pvd)
         if self.coupling is not None:
             self._write_bodies(part)
+        if self.waves is not None and self.outdir is not None:
+            self.waves.write_outputs(self.outdir)
         self.t_output += time.perf_counter() - t0
         timers = self.solver.timers
         self._rows.append({
@@ -277,6 +296,8 @@ class Simulation:
         dts: list[float] = []
         if self.outdir is not None:
             self.write_info()
+            if self.waves is not None:
+                self.waves.write_initial(self.outdir, self.tmax, self.tout)
         self.write_output(part, (math.nan, math.nan), wall0)
         next_out = self.tout
         bar = None

@@ -250,6 +250,7 @@ class SpecialBlock:
     summary: str
     runs: bool
     raw: dict[str, Any]
+    parsed: Any = None  #: the typed definitions of a block this version runs (e.g. wave paddles)
 
 
 @dataclass(frozen=True)

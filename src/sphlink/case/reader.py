@@ -84,6 +84,11 @@ def load_case(path: str | Path, variables: dict[str, float] | None = None, dp: f
             r.warn(ch, "GenCase output section ignored: sphlink regenerates it from <casedef>")
     parameters, domain = read_parameters(r, r.child(execution, "parameters"))
     special = read_special(r, r.child(execution, "special"))
+    for block in special:
+        if block.name == "wavepaddles" and block.parsed:
+            from sphlink.waves.paddles import check_paddles
+
+            check_paddles(block.parsed, motion, mkconfig)
     case_floating = [m for f in floatings for m in f.mkbounds]
     for f in floatings:
         for mk in f.mkbounds:

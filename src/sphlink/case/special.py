@@ -1,9 +1,10 @@
 """``<execution><special>``: blocks kept raw-but-validated so ``sphlink check`` can report them.
 
-This version runs none of them yet (gauges, wave paddles, Chrono, ... arrive with later issues);
+This version runs only ``<wavepaddles>`` (gauges, Chrono, ... arrive with later issues);
 they are checked for structure now so that mistakes show up early: for ``<chrono>`` the child names
 (strictly, as DualSPHysics does), body ids and mkbound range lists, and link body references; for
-``<gauges>`` and ``<wavepaddles>`` the element names.
+``<gauges>`` the element names.  ``<wavepaddles>`` runs: it is read into typed definitions
+(:mod:`sphlink.waves.paddles`, kept in ``SpecialBlock.parsed``).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
     "shifting": ("shifting zones", False),
     "damping": ("damping zones", False),
     "accinputs": ("external accelerations", False),
-    "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", False),
+    "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", True),
     "mlayerpistons": ("multi-layer pistons", False),
     "relaxationzones": ("relaxation zones", False),
     "chrono": ("multibody coupling (bodies, links, collisions)", False),
@@ -46,7 +47,6 @@ _CHRONO_BODIES = ("bodyfixed", "bodyfloating", "bodymoving", "feafloating")
 _CHRONO_LINKS = ("link_hinge", "link_spheric", "link_pointline", "link_linearspring", "link_coulombdamping",
                  "link_pulley", "link_pointframe")
 _GAUGES = ("default", "velocity", "swl", "maxz", "force", "mesh")
-_PADDLES = ("piston", "piston_spectrum", "flap", "flap_spectrum", "solitary", "piston_solitary")
 
 
 def _check_chrono(r: XmlReader, el: etree._Element) -> str:
@@ -118,13 +118,17 @@ def read_special(r: XmlReader, el: etree._Element | None) -> tuple[SpecialBlock,
             raise r.unknown(ch, SPECIAL_BLOCKS)
         desc, runs = SPECIAL_BLOCKS[tag]
         summary = desc
+        parsed = None
         if tag == "chrono":
             summary = _check_chrono(r, ch)
         elif tag == "gauges":
             kinds = [str(g.tag) for g in r.children(ch, allowed=_GAUGES) if g.tag != "default"]
             summary = f"{len(kinds)} gauges ({', '.join(sorted(set(kinds)))})" if kinds else "no gauges"
         elif tag == "wavepaddles":
-            kinds = [str(g.tag) for g in r.children(ch, allowed=_PADDLES + ("awas_zsurf",))]
-            summary = ", ".join(kinds) or "no paddles"
-        out.append(SpecialBlock(tag, ch.sourceline, summary, runs, r.raw(ch)))
+            from sphlink.waves.paddles import read_wavepaddles
+
+            parsed = read_wavepaddles(r, ch)
+            summary = ", ".join(f"{p.kind}{' + AWAS' if p.awas else ''} (mkbound {p.mkbound})" for p in parsed) \
+                or "no paddles"
+        out.append(SpecialBlock(tag, ch.sourceline, summary, runs, r.raw(ch), parsed))
     return tuple(out)

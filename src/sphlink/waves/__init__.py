@@ -1,0 +1,9 @@
+"""Wave generation: wavemaker theory, spectra, paddle definitions and motion, active absorption (AWAS).
+
+* :mod:`sphlink.waves.theory` — dispersion relation, Biesel transfer functions, Madsen second order;
+* :mod:`sphlink.waves.spectra` — JONSWAP / Pierson–Moskowitz spectra and their discretisation;
+* :mod:`sphlink.waves.paddles` — ``<wavepaddles>`` definitions read from the case XML;
+* :mod:`sphlink.waves.generation` — paddle motion laws X(t), V(t) and the theoretical waves;
+* :mod:`sphlink.waves.awas` — active wave absorption from the measured free surface;
+* :mod:`sphlink.waves.provider` — the motion provider the solver uses, and the paddles' CSV outputs.
+"""

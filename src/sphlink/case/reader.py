@@ -93,6 +93,11 @@ def load_case(path: str | Path, variables: dict[str, float] | None = None, dp: f
             line = parameters.lines.get("RigidAlgorithm")
             r.warnings.append(f"{r.file}:{line}: <parameter>: RigidAlgorithm=3 sets collisions to Chrono, but "
                               "they are disabled in the <chrono> configuration (see <collision activate=...>)")
+    for block in special:
+        if block.name == "wavepaddles" and block.parsed:
+            from sphlink.waves.paddles import check_paddles
+
+            check_paddles(block.parsed, motion, mkconfig)
     case_floating = [m for f in floatings for m in f.mkbounds]
     for f in floatings:
         for mk in f.mkbounds:

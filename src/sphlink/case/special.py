@@ -1,9 +1,9 @@
 """``<execution><special>``: blocks kept raw-but-validated so ``sphlink check`` can report them.
 
-This version runs none of them yet (gauges, wave paddles, Chrono, ... arrive with later issues);
-they are checked for structure now so that mistakes show up early.  ``<chrono>`` is read completely
-into a :class:`~sphlink.case.chrono.ChronoDef` (:mod:`sphlink.case.chrono`); for ``<gauges>`` and
-``<wavepaddles>`` the element names are checked.
+This version runs ``<wavepaddles>`` (read into typed definitions by :mod:`sphlink.waves.paddles`, kept in
+``SpecialBlock.parsed``) and ``<chrono>`` (read completely into a :class:`~sphlink.case.chrono.ChronoDef` by
+:mod:`sphlink.case.chrono`); the other blocks are checked for structure so that mistakes show up early
+(``<gauges>``: element names).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
     "shifting": ("shifting zones", False),
     "damping": ("damping zones", False),
     "accinputs": ("external accelerations", False),
-    "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", False),
+    "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", True),
     "mlayerpistons": ("multi-layer pistons", False),
     "relaxationzones": ("relaxation zones", False),
     "chrono": ("multibody coupling (bodies, links; collisions parsed, not yet run)", True),
@@ -43,7 +43,6 @@ _REJECTED = {"boundextrap": "obsolete and rejected by DualSPHysics v5.4",
              "boundcorr": "obsolete and rejected by DualSPHysics v5.4"}
 
 _GAUGES = ("default", "velocity", "swl", "maxz", "force", "mesh")
-_PADDLES = ("piston", "piston_spectrum", "flap", "flap_spectrum", "solitary", "piston_solitary")
 
 
 def _chrono_summary(chrono: ChronoDef) -> str:
@@ -80,6 +79,7 @@ def read_special_blocks(r: XmlReader, el: etree._Element | None, case_name: str 
             raise r.unknown(ch, SPECIAL_BLOCKS)
         desc, runs = SPECIAL_BLOCKS[tag]
         summary = desc
+        parsed = None
         if tag == "chrono":
             if chrono is not None:
                 raise r.error(ch, f"may appear only once inside <special> (first at line {chrono.line})")
@@ -89,7 +89,10 @@ def read_special_blocks(r: XmlReader, el: etree._Element | None, case_name: str 
             kinds = [str(g.tag) for g in r.children(ch, allowed=_GAUGES) if g.tag != "default"]
             summary = f"{len(kinds)} gauges ({', '.join(sorted(set(kinds)))})" if kinds else "no gauges"
         elif tag == "wavepaddles":
-            kinds = [str(g.tag) for g in r.children(ch, allowed=_PADDLES + ("awas_zsurf",))]
-            summary = ", ".join(kinds) or "no paddles"
-        out.append(SpecialBlock(tag, ch.sourceline, summary, runs, r.raw(ch)))
+            from sphlink.waves.paddles import read_wavepaddles
+
+            parsed = read_wavepaddles(r, ch)
+            summary = ", ".join(f"{p.kind}{' + AWAS' if p.awas else ''} (mkbound {p.mkbound})" for p in parsed) \
+                or "no paddles"
+        out.append(SpecialBlock(tag, ch.sourceline, summary, runs, r.raw(ch), parsed))
     return SpecialRead(tuple(out), chrono)

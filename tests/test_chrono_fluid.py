@@ -46,8 +46,11 @@ def test_spring_box_equilibrium_and_period(tmp_path):
     zc = (RHO * G * B * (lvl + H / 2) - M * G + K * (ARM + Z_ANCHOR + L0)) / (RHO * G * B + K)
     d_expected = lvl - (zc - H / 2)
     d_measured = lvl - (fit["x_eq"] - H / 2)
+    print(f"draft {d_measured:.4f} m vs {d_expected:.4f} m ({d_measured / d_expected - 1:+.2%}); damped omega "
+          f"{fit['omega']:.3f} rad/s, decay {fit['decay']:.3f} 1/s")
     assert d_measured / d_expected - 1 == pytest.approx(0.0, abs=0.02), (d_measured, d_expected)
     a33 = RHO * np.pi * B * B / 8
     omega_n = np.sqrt((K + RHO * G * B) / (M + a33))
     implied_a33 = (K + RHO * G * B) / (fit["omega"] ** 2 + fit["decay"] ** 2) - M
+    print(f"predicted omega_n {omega_n:.3f} rad/s with a33 = {a33:.1f} kg/m; implied a33 = {implied_a33:.1f} kg/m")
     assert fit["omega"] / omega_n - 1 == pytest.approx(0.0, abs=0.10), f"implied added mass {implied_a33:.1f} kg/m"

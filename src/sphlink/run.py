@@ -179,6 +179,10 @@ class Simulation:
 
         self.case = case if isinstance(case, Case) else load_case(case, dp=dp)
         self.warnings: list[str] = list(self.case.warnings)
+        for blk in self.case.special:
+            if not blk.runs:
+                self.warnings.append(f"{self.case.path}:{blk.line}: <{blk.name}> is read but not run by this version: "
+                                     "the simulation goes on without it")
         if threads is not None:
             import numba
 

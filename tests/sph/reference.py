@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 
+from sphlink.sph.config import FloatingDensity
+
 FIXED, MOVING, FLOATING, FLUID = 0, 1, 2, 3
 
 
@@ -125,7 +127,9 @@ def reference_interactions(cfg, pos, vel, rho, ptype, mass, tau=None):
     fluid_only_a = (ptype == FLUID)
     if cfg.density_dt == 1:
         ddt = ddt_kh * cs0 * (ra / rb - 1) * rgrad / (rr2 + eta2) * mb
-        light = float_b & (mb <= 1.2 * cfg.massfluid)
+        # DualSPHysics' rule (light floating bodies switch DDT off) holds with its continuity floating density;
+        # with the extrapolated density (sphlink's default) it is off (sphlink.sph.constants).
+        light = float_b & (mb <= 1.2 * cfg.massfluid) & (cfg.floating_density == FloatingDensity.CONTINUITY)
         off = np.any(pair & (bound_b | light), axis=1)
         ddt = np.where(bound_b, 0.0, ddt)
     elif cfg.density_dt in (2, 3):

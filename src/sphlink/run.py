@@ -81,6 +81,7 @@ def sph_config(case: Case, particles: ParticleSet, **overrides: Any):
         shift_tfs=par["ShiftTFS"], dt_ini=par["DtIni"], dt_min=par["DtMin"], coef_dt_min=par["CoefDtMin"],
         dt_fixed=par["DtFixed"], dt_all_particles=bool(par["DtAllParticles"]), rhop_out_min=par["RhopOutMin"],
         rhop_out_max=par["RhopOutMax"], domain_min=dmin, domain_max=dmax, boundary=par["Boundary"],
+        rigid_algorithm=par["RigidAlgorithm"],
     )
     if c.dim == 2:
         kw["gravity"] = (kw["gravity"][0], 0.0, kw["gravity"][2])
@@ -179,6 +180,10 @@ class Simulation:
 
         self.case = case if isinstance(case, Case) else load_case(case, dp=dp)
         self.warnings: list[str] = list(self.case.warnings)
+        if self.case.parameters["RigidAlgorithm"] == 2:
+            self.warnings.append(f"{self.case.path}:{self.case.parameters.lines.get('RigidAlgorithm')}: <parameter>: "
+                                 "RigidAlgorithm=2 (DEM): DEM contacts are not run by this version; floating bodies "
+                                 "feel only the fluid")
         for blk in self.case.special:
             if not blk.runs:
                 self.warnings.append(f"{self.case.path}:{blk.line}: <{blk.name}> is read but not run by this version: "

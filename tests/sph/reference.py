@@ -69,6 +69,8 @@ def reference_interactions(cfg, pos, vel, rho, ptype, mass, tau=None):
     fluid_a = ~bound_a
     # Which pairs interact: fluid/floating targets see everybody; boundary targets see fluid/floating only.
     pair = near & (fluid_a | ~bound_b)
+    if getattr(cfg, "rigid_algorithm", 1) != 1:  # FtMode Ext: floating targets see only fluid
+        pair = pair & ~(float_a & (bound_b | float_b))
     # Momentum (fluid/floating targets only).
     prs = (pa + pb) / (ra * rb)
     if cfg.kernel == 1:

@@ -152,3 +152,26 @@ def test_pressure_and_viscous_forces_conserve_momentum():
     total = (m * solver.ace[:n]).sum(axis=0)
     scale = (m * np.abs(solver.ace[:n])).sum(axis=0).max()
     assert np.all(np.abs(total) <= 1e-5 * scale), f"net force {total} vs scale {scale}"
+
+
+@pytest.mark.parametrize("rigid_algorithm", [0, 3])
+def test_external_floating_mode_skips_boundary_and_floating_neighbours(rigid_algorithm):
+    """RigidAlgorithm 0/2/3: floating particles feel only the fluid (collisions are the engine's)."""
+    import dataclasses
+
+    dim, kernel, visco, ddt, shift, floating, moving = CASES["3d-wendland-laminar-ddt1-shift2-floating-moving"]
+    h, state = _cloud(dim, seed=7, floating=floating, moving=moving)
+    cfg = dataclasses.replace(_config(dim, kernel, visco, ddt, shift, h), rigid_algorithm=rigid_algorithm)
+    solver = Solver(cfg, state)
+    st = solver.state
+    solver.interact()
+    ref = reference_interactions(cfg, st.pos, st.vel, st.rho, st.ptype, st.mass)
+    err = np.abs(solver.ace[:st.n] - ref["ace"])
+    assert np.all(err <= RTOL_SCALE * ref["ace_scale"] + 1e-12)
+    err = np.abs(solver.ar[:st.n] - ref["ar"])
+    assert np.all(err <= RTOL_SCALE * ref["ar_scale"] + 1e-12)
+    # and it differs from RigidAlgorithm=1 for the floating particles
+    ref1 = reference_interactions(dataclasses.replace(cfg, rigid_algorithm=1), st.pos, st.vel, st.rho, st.ptype,
+                                  st.mass)
+    fl = st.ptype == ParticleKind.FLOATING
+    assert np.max(np.abs(ref1["ace"][fl] - ref["ace"][fl])) > 1e-3 * np.max(ref["ace_scale"][fl])

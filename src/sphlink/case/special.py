@@ -27,7 +27,7 @@ SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
     "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", True),
     "mlayerpistons": ("multi-layer pistons", False),
     "relaxationzones": ("relaxation zones", False),
-    "chrono": ("multibody coupling (bodies, links; collisions parsed, not yet run)", True),
+    "chrono": ("multibody coupling (bodies, links, collisions)", True),
     "moorings": ("MoorDynPlus moorings", False),
     "forcepoints": ("force points", False),
     "inout": ("inlet/outlet zones", False),

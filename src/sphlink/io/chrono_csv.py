@@ -100,6 +100,10 @@ class ChronoOutputs:
         if not self.enabled:
             return
         out = Path(outdir)
+        if system.contacts is not None and any(b.geometry is not None for b in system.bodies):
+            from sphlink.multibody.geometry import write_vtk
+
+            write_vtk(out / "chrono_objs" / "CollisionGeometry.vtk", [b.geometry for b in system.bodies])
         floating = system.floating
         self._float_index = {b.name: i for i, b in enumerate(floating)}
         self.inertia0 = [np.asarray(b.inertia, float) for b in floating]

@@ -133,7 +133,8 @@ def restitution_of_damping(zeta: float) -> float:
     return -math.exp(-zeta * theta / s) * (math.cos(theta) - zeta / s * math.sin(theta))
 
 
-#: Largest damping ratio used (restitution ≈ 0.03 there); smaller restitutions get it.
+#: Largest damping ratio used: a contact that cannot pull returns at least e ≈ 0.14 below critical damping;
+#: smaller restitutions get this ζ (and e ≈ 0.14).
 ZETA_MAX = 0.98
 
 

@@ -48,6 +48,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from sphlink.multibody.collision import ContactModel
 from sphlink.multibody.interface import BodyLoads, BodyStates, quat_to_matrix
 from sphlink.multibody.system import Link, MultibodySystem, series_value
 
@@ -115,6 +116,10 @@ class MujocoEngine:
     # ------------------------------------------------------------------ model building
     def configure(self, system: MultibodySystem) -> None:
         self.system = system
+        self.contacts: ContactModel | None = None
+        if system.contacts is not None:
+            cm = ContactModel(system.bodies, system.contacts)
+            self.contacts = cm if cm.active else None
         self.xml = self._build_xml(system)
         self.model = mujoco.MjModel.from_xml_string(self.xml)
         self.data = mujoco.MjData(self.model)
@@ -122,6 +127,10 @@ class MujocoEngine:
         self._bid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"b{i}") for i in range(len(system.bodies))]
         self._float_bodies = [i for i, b in enumerate(system.bodies) if b.kind == "floating"]
         self._float_bid = np.array([self._bid[i] for i in self._float_bodies], dtype=int)
+        if self.contacts is not None:
+            self.contacts.bind(m, self._bid, self._float_bodies)
+        self._contact_load = (np.zeros((len(self._float_bodies), 3)), np.zeros((len(self._float_bodies), 3)))
+        self.substeps = 1  #: SMC substeps of the last advance
         self._mass = np.array([system.bodies[i].mass for i in self._float_bodies])
         self._link_joints = {name: [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in js]
                              for name, js in self._link_joint_names.items()}
@@ -246,21 +255,30 @@ class MujocoEngine:
             if i in nodes:
                 inner.extend(nodes[i].joints)
             inner.extend(sites.get(i, []))
+            if nsc:
+                inner.append(cm.geoms_xml(i, c))  # type: ignore[union-attr]
             inner.extend(body_xml(k, c) for k in children.get(i, []))
             return f'<body name="b{i}" pos="{_fmt(c - parent_center)}">' + "".join(inner) + "</body>"
 
+        cm = self.contacts
+        nsc = cm is not None and not cm.smc
         world = [body_xml(i, np.zeros(3)) for i in children.get(None, [])]
         for i in sorted(ground):  # fixed bodies: static, welded to the world
             c = np.asarray(bodies[i].center, float)
-            world.append(f'<body name="b{i}" pos="{_fmt(c)}">' + "".join(sites.get(i, [])) + "</body>")
+            geoms = cm.geoms_xml(i, c) if nsc else ""  # type: ignore[union-attr]
+            world.append(f'<body name="b{i}" pos="{_fmt(c)}">' + "".join(sites.get(i, [])) + geoms + "</body>")
         world.extend(sites.get(None, []))
         for i in range(n):
             if i not in nodes and i not in ground:
                 raise AssertionError(f"body {i} was not placed")
-        xml = (f'<mujoco model="sphlink"><compiler angle="radian" autolimits="true" balanceinertia="true"/>'
-               f'<option gravity="0 0 0" integrator="{self.integrator}" timestep="1e-4">'
-               f'<flag contact="disable"/></option>'
-               f'<worldbody>{"".join(world)}</worldbody>'
+        assets = cm.assets_xml() if nsc else ""  # type: ignore[union-attr]
+        option = ('<option gravity="0 0 0" integrator="{}" timestep="1e-4" cone="elliptic"/>' if nsc else
+                  '<option gravity="0 0 0" integrator="{}" timestep="1e-4"><flag contact="disable"/></option>')
+        xml = ('<mujoco model="sphlink"><compiler angle="radian" autolimits="true" balanceinertia="true"/>'
+               + option.format(self.integrator)
+               + (f"<asset>{assets}</asset>" if assets else "")
+               + f'<worldbody>{"".join(world)}</worldbody>'
+               + (cm.pairs_xml() if nsc else "")  # type: ignore[union-attr]
                + (f'<tendon>{"".join(tendons)}</tendon>' if tendons else "")
                + (f'<equality>{"".join(equalities)}</equality>' if equalities else "")
                + "</mujoco>")
@@ -413,13 +431,12 @@ class MujocoEngine:
         n = len(self._float_bid)
         center = d.xipos[self._float_bid].copy().reshape(n, 3)
         quat = d.xquat[self._float_bid].copy().reshape(n, 4)
-        vel = np.zeros((n, 3))
-        omega = np.zeros((n, 3))
-        res = np.zeros(6)
-        for k, bid in enumerate(self._float_bid):
-            mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, int(bid), res, 0)
-            omega[k] = res[:3]
-            vel[k] = res[3:]
+        # cvel = (ω, v) of the point subtree_com[root] moving with the body; moved to the centre of mass
+        # (what mj_objectVelocity does, for all bodies at once)
+        cvel = d.cvel[self._float_bid].reshape(n, 6)
+        omega = cvel[:, :3].copy()
+        ref = d.subtree_com[m.body_rootid[self._float_bid]].reshape(n, 3)
+        vel = cvel[:, 3:] + np.cross(omega, center - ref)
         if self.system is not None and self.system.is2d:
             vel[:, 1] = 0.0
             omega[:, 0] = 0.0
@@ -516,7 +533,14 @@ class MujocoEngine:
         d.xfrc_applied[self._float_bid, :3] = f
         d.xfrc_applied[self._float_bid, 3:] = tq
         imposed = self._impose_velocities(t)
-        mujoco.mj_step(m, d)
+        cm = self.contacts
+        if cm is not None and cm.smc:
+            contact_load = self._smc_steps(t, dt, f, tq)
+        else:
+            if cm is not None:
+                cm.update_nsc(dt)
+            mujoco.mj_step(m, d)
+            contact_load = cm.nsc_loads(d) if cm is not None else None
         self._friction = self._tendon_friction()  # before the efc arrays are rebuilt below
         if imposed:
             self._impose_velocities(t + dt)
@@ -526,9 +550,44 @@ class MujocoEngine:
         new = self._read_states()
         if commit:
             self._paused = False
+            nf = len(self._float_bodies)
+            self._contact_load = contact_load if contact_load is not None else (np.zeros((nf, 3)),
+                                                                                np.zeros((nf, 3)))
             self._report = self._make_report(loads)
             self._commit_save()
         return new
+
+    def _smc_steps(self, t: float, dt: float, force: np.ndarray, torque: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """SMC: Hertz forces from the detection model, applied through ``xfrc_applied``; the step split into
+        substeps when a contact is stiff for dt.  Returns the mean contact force and torque per floating body."""
+        m, d, cm = self.model, self.data, self.contacts
+        assert cm is not None
+
+        def detect(lookahead: float) -> dict[str, np.ndarray] | None:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            mujoco.mj_comVel(m, d)
+            return cm.smc_contacts(m, d, lookahead)
+
+        c0 = detect(0.5 * dt)
+        nsub = cm.smc_substeps(c0, dt)
+        h = dt / nsub
+        m.opt.timestep = h
+        acc_f = np.zeros_like(force)
+        acc_t = np.zeros_like(torque)
+        for k in range(nsub):
+            if k:
+                self._impose_velocities(t + k * h)
+            c = c0 if nsub == 1 else detect(0.5 * h)
+            cf, ct = cm.smc_loads(c, h)
+            d.xfrc_applied[self._float_bid, :3] = force + cf
+            d.xfrc_applied[self._float_bid, 3:] = torque + ct
+            mujoco.mj_step(m, d)
+            acc_f += cf
+            acc_t += ct
+        self.substeps = nsub
+        m.opt.timestep = dt
+        return acc_f / nsub, acc_t / nsub
 
     def _tendon_friction(self) -> dict[int, float]:
         """Dry-friction force of each tendon with frictionloss in the last step (constraint force, N)."""
@@ -576,9 +635,11 @@ class MujocoEngine:
                     elif jt == mujoco.mjtJoint.mjJNT_BALL:
                         rv = _rotation_vector(d.qpos[qa:qa + 4])
                         lt[k] += rot @ (-kk * rv - cc * d.qvel[va:va + 3])
+        cf, ct = getattr(self, "_contact_load", (np.zeros_like(loads.force), np.zeros_like(loads.torque)))
         return {"applied_force": np.asarray(loads.force, float).copy(),
                 "applied_torque": np.asarray(loads.torque, float).copy(),
-                "link_force": lf, "link_torque": lt}
+                "link_force": lf, "link_torque": lt,
+                "contact_force": np.asarray(cf, float).copy(), "contact_torque": np.asarray(ct, float).copy()}
 
     def link_points(self, lk: Link) -> tuple[np.ndarray, np.ndarray]:
         """Current world positions of the two attachment points of a spring or damper link."""
@@ -592,6 +653,21 @@ class MujocoEngine:
         bid = self._bid[body]
         return self.data.xipos[bid].copy(), self.data.xquat[bid].copy()
 
+    def contact_depth(self) -> float:
+        """Deepest overlap of two collision surfaces at the current state [m] (0 without contact)."""
+        cm = self.contacts
+        if cm is None:
+            return 0.0
+        m, d = self.model, self.data
+        if not cm.smc:
+            n = d.ncon
+            return float(max(0.0, -np.min(d.contact.dist[:n]))) if n else 0.0
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_comVel(m, d)
+        c = cm.smc_contacts(m, d, 0.0)
+        return float(max(0.0, c["delta"].max())) if c is not None else 0.0
+
     def report(self) -> dict[str, np.ndarray]:
         return {k: v.copy() for k, v in self._report.items()}
 
@@ -601,6 +677,8 @@ class MujocoEngine:
         lines = [f"Multibody engine: {self.name} v{self.version} (integrator {self.integrator}; "
                  f"{m.nbody - 1} bodies, {m.njnt} joints, {m.nv} DOF, {m.ntendon} tendons, {m.neq} equality "
                  "constraints)"]
+        if self.contacts is not None:
+            lines.append("  " + self.contacts.summary())
         for lk in self.system.links:
             lines.append(f"  link {lk.name!r}: {lk.kind}")
         lines.extend(f"  warning: {w}" for w in self.warnings)

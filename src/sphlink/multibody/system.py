@@ -8,6 +8,7 @@ SI units.  Engines read this and nothing else of the case.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -190,12 +191,71 @@ class MultibodySystem:
         assert all(particles.block(b.mk).ptype == FLOATING for b in bodies)
         links: tuple[Link, ...] = ()
         extra: dict[str, Any] = {}
+        contacts = None
         if chrono is not None:
             bodies.extend(_fixed_bodies(chrono, particles))
             links = _links(chrono, bodies)
             extra["chrono"] = chrono
+            if chrono.use_collision:
+                contacts, bodies = _collisions(case, chrono, particles, bodies)
         return cls(bodies=tuple(bodies), gravity=np.asarray(particles.constants.gravity, float), is2d=case.is2d,
-                   ftpause=float(case.parameters["FtPause"]), links=links, extra=extra)
+                   ftpause=float(case.parameters["FtPause"]), links=links, contacts=contacts, extra=extra)
+
+
+def _collisions(case: Case, chrono: Any, particles: ParticleSet, bodies: list[Body]) -> tuple[Any, list[Body]]:
+    """Contact settings and the collision geometry of every body with a ``modelfile`` (spec §2.3–2.4)."""
+    import dataclasses
+
+    from sphlink.errors import CaseError
+    from sphlink.multibody.contacts import ContactSettings
+    from sphlink.multibody.geometry import (
+        BodyGeometry,
+        GeometryError,
+        mesh_is_closed,
+        mesh_pieces,
+        pieces_from_drawn,
+        read_model_file,
+    )
+
+    col = chrono.collision
+    if col.contactmethod not in (0, 1):
+        raise CaseError(f"contactmethod={col.contactmethod}: only 0 (NSC) or 1 (SMC)", file=case.path,
+                        line=chrono.line, element="collision")
+    dp = float(case.definition.dp)
+    settings = ContactSettings(method=col.method_name, distancedp=float(col.distancedp), dp=dp)
+    r = settings.thickness
+    shapes = particles.shapes
+    out = []
+    for b in bodies:
+        cb = chrono.body_for_mkbound(b.mkbound)
+        if cb is None or not cb.modelfile:
+            out.append(b)
+            continue
+        where = {"file": case.path, "line": cb.line, "element": f"body{cb.kind}"}
+        low = cb.modelfile.lower()
+        try:
+            if low.endswith((".obj", ".stl")):
+                path = Path(case.path).parent / cb.modelfile
+                v, t = read_model_file(path)
+                pieces, how = mesh_pieces(v, t, r, dp, mesh_is_closed(t), cb.modelnormal)
+                notes = [f"{cb.modelfile}: {how}"]
+            else:  # AutoActual, AutoDp, *.vtk: the shapes GenCase drew for this mk
+                drawn = [ds.shape for ds in shapes if ds.mk == b.mk and ds.count > 0]
+                if not drawn:
+                    raise GeometryError(f"No geometry available for Model={cb.modelfile} and Mk={b.mk} "
+                                        f"(mkbound={b.mkbound}): no shape was drawn with this mk")
+                pieces, notes = pieces_from_drawn(drawn, r, dp, cb.modelnormal,
+                                                  grow=0.5 * dp if low == "autodp" else 0.0)
+        except GeometryError as exc:
+            raise CaseError(f"body '{cb.name}': {exc}", **where) from None
+        mat = b.material
+        if mat is None:
+            blk = particles.block(b.mk)
+            prop = (blk.prop if blk is not None else None) or case.properties.for_mkbound(b.mkbound)
+            mat = case.properties.resolve(prop) if prop else None
+        geom = BodyGeometry(tuple(pieces), r, bool(cb.imposefric), cb.modelfile, tuple(notes))
+        out.append(dataclasses.replace(b, geometry=geom, material=mat))
+    return settings, out
 
 
 def _force_scale(chrono: Any, mkbound: int) -> VelocitySeries | None:

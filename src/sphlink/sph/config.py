@@ -71,6 +71,14 @@ class BoundaryMethod(IntEnum):
     MDBC = 2  #: modified DBC (English et al. 2019) -- not supported
 
 
+def floating_mode(with_floating: bool, rigid_algorithm: int) -> int:
+    """The interaction kernels' floating option: 0 no floating particle, 1 floating bodies interact with
+    everything (RigidAlgorithm 1), 2 floating targets skip boundary and floating neighbours (0, 2, 3)."""
+    if not with_floating:
+        return 0
+    return 1 if int(rigid_algorithm) == 1 else 2
+
+
 class FloatingDensity(IntEnum):
     """How floating particles get their density (sphlink option; DualSPHysics has only ``CONTINUITY``)."""
 
@@ -143,6 +151,10 @@ class SphConfig:
         boundary: :class:`BoundaryMethod`; only DBC (1) is supported.
         floating_density: :class:`FloatingDensity`; the default extrapolates the fluid pressure onto the floating
             particles (correct buoyancy), ``CONTINUITY`` reproduces DualSPHysics.
+        rigid_algorithm: DualSPHysics' ``RigidAlgorithm``: 1 (default) lets SPH compute the forces between
+            floating particles and boundary or other floating particles (collisions by SPH); 0, 2 and 3
+            ("FtMode Ext") skip those pairs for floating targets: floating bodies feel only the fluid, and
+            collisions are the multibody engine's (or none).
         periodic: periodic axes (x, y, z); periodicity is not supported.
     """
 
@@ -180,6 +192,7 @@ class SphConfig:
     cell_mode: str = "full"
     boundary: int = BoundaryMethod.DBC
     floating_density: int = FloatingDensity.EXTRAPOLATED
+    rigid_algorithm: int = 1
     periodic: tuple[bool, bool, bool] = (False, False, False)
 
     def __post_init__(self) -> None:
@@ -207,6 +220,9 @@ class SphConfig:
             raise ValueError("boundary (Boundary)=2: mDBC is not supported; only 1 (DBC) is")
         _check_enum("boundary (Boundary)", self.boundary, BoundaryMethod)
         _check_enum("floating_density", self.floating_density, FloatingDensity)
+        if self.rigid_algorithm not in (0, 1, 2, 3):
+            raise ValueError(f"rigid_algorithm (RigidAlgorithm)={self.rigid_algorithm!r} is not valid; allowed "
+                             "values: 0, 1, 2, 3")
         if len(self.periodic) != 3 or any(self.periodic):
             raise ValueError(f"periodic={self.periodic!r}: periodic boundaries (XPeriodicIncY, XYPeriodic, ...) "
                              "are not supported")

@@ -64,6 +64,7 @@ _ZERO = np.float32(0.0)
 _ONE = np.float32(1.0)
 
 _CUBIC = int(KernelKind.CUBIC)
+_FLOATING_EXTERNAL = 2  # with_floating option value: floating targets skip boundary/floating neighbours
 _ARTIFICIAL = int(ViscosityKind.ARTIFICIAL)
 _LAMINAR_SPS = int(ViscosityKind.LAMINAR_SPS)
 _DDT_NONE = int(DensityDiffusion.NONE)
@@ -131,6 +132,14 @@ def _fluid_row(opts, kc, pc, coefs, visco, j0, j1, ftp1, target, arrays, acc):
         drz = np.float32(za - zs[k])
         rr2 = drx * drx + dry * dry + drz * drz
         inr = (rr2 <= pc.kernel_size2) & (rr2 >= pc.almost_zero)
+        ftp2 = False
+        if with_floating and not boundp2:
+            ftp2 = ts[k] == _FLOATING
+        if with_floating == _FLOATING_EXTERNAL:
+            # RigidAlgorithm 0/2/3: a floating target ignores boundary and floating neighbours (collisions are
+            # the multibody engine's; DualSPHysics' FtMode Ext)
+            if ftp1 and (boundp2 or ftp2):
+                inr = False
         rr2s = max(rr2, pc.almost_zero)
         fac = kernel_fac(kernel, rr2s, kc)
         fac = fac if inr else _ZERO
@@ -140,9 +149,6 @@ def _fluid_row(opts, kc, pc, coefs, visco, j0, j1, ftp1, target, arrays, acc):
         massb = ms[k]
         rhob = rs[k]
         pb = ps[k]
-        ftp2 = False
-        if with_floating and not boundp2:
-            ftp2 = ts[k] == _FLOATING
         # Momentum: pressure (+ cubic tensile correction).
         prs = (pa + pb) / (ra * rhob)
         if kernel == _CUBIC:

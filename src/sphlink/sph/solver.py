@@ -48,7 +48,15 @@ from sphlink.errors import SimulationError
 from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
 from sphlink.sph.boundary import extrapolate_floating_density
 from sphlink.sph.cells import CellList, permute_1d, permute_2d
-from sphlink.sph.config import FloatingDensity, ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
+from sphlink.sph.config import (
+    FloatingDensity,
+    ParticleKind,
+    ShiftingMode,
+    SphConfig,
+    StepAlgorithm,
+    ViscosityKind,
+    floating_mode,
+)
 from sphlink.sph.constants import DOMAIN_MARGIN_H, DerivedConstants, derive_constants
 from sphlink.sph.integrators import (
     OUT_MOVE,
@@ -330,7 +338,7 @@ class Solver:
         g = self._cells.grid
         coefs = c.ddt_series if c.ddt_series is not None else tuple(np.float32(0.0) for _ in range(6))
         return (cfg.dim, int(cfg.kernel), int(cfg.visco_treatment), int(cfg.density_dt), int(cfg.shifting),
-                int(self.with_floating), int(c.ddt_series is not None),
+                floating_mode(self.with_floating, cfg.rigid_algorithm), int(c.ddt_series is not None),
                 c.kernel, c.pair, coefs, self.nb, n, g.shape[0], g.shape[1], g.shape[2], g.search_range,
                 self._cells.cell[:n], self._cells.begin_b, self._cells.begin_f,
                 self._x[:n], self._y[:n], self._z[:n], self._vx[:n], self._vy[:n], self._vz[:n],

@@ -7,7 +7,7 @@ Each step, at time t (before the step's motion is computed), :class:`Awas`:
    :func:`sphlink.measure.surface_along_line` (fluid mass threshold ``coefmasslimit·massfluid``, points every
    ``gaugedp·dp``), minus the still-water level ``swl``;
 2. takes the reflected part η_R = η_m − η_T, η_T the theoretical incident elevation at the gauge (order
-   ``elevation``, with the generation ramp);
+   ``elevation``, with the generation ramp, and 0 once the generation has stopped: ``duration`` > 0);
 3. corrects the piston velocity by linear absorption theory (Schäffer & Klopman 2000, in the frequency-domain
    form with the piston transfer function m₁ = H/S at the reference frequency ω — the regular wave's, or the
    peak of a spectrum): ΔU = −(ω/m₁) η_R, which is Milgram's ``−√(g/d) η_R`` in shallow water;
@@ -123,6 +123,9 @@ class Awas:
             c = self._celerity()
             target = float(np.ravel(self.law.elevation(t, self.gaugex, order))[0]
                            * np.ravel(self.law.ramp_factor(t - self.gaugex / c))[0])
+            d = self.law.defn
+            if d.duration > 0 and t - self.gaugex / c - d.start > d.duration:
+                target = 0.0  # the paddle stopped generating: no incident wave reaches the gauge any more
             refl = eta_measured - target
             u_new = -self.gain * refl
             lim = self.defn.limitace * self.ace_max * dt

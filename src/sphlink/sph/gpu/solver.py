@@ -34,7 +34,15 @@ import numpy as np
 from sphlink.errors import SimulationError
 from sphlink.multibody.interface import quat_to_matrix
 from sphlink.sph.cells import CellGrid, make_grid
-from sphlink.sph.config import FloatingDensity, ParticleKind, ShiftingMode, SphConfig, StepAlgorithm, ViscosityKind
+from sphlink.sph.config import (
+    FloatingDensity,
+    ParticleKind,
+    ShiftingMode,
+    SphConfig,
+    StepAlgorithm,
+    ViscosityKind,
+    floating_mode,
+)
 from sphlink.sph.constants import DerivedConstants, derive_constants
 from sphlink.sph.gpu import kernels as K
 from sphlink.sph.gpu._device import require_cuda
@@ -228,7 +236,7 @@ class GpuSolver:
         cfg = self.config
         c = self.constants
         return (int(cfg.dim), int(cfg.kernel), int(cfg.visco_treatment), int(cfg.density_dt), int(cfg.shifting),
-                int(self.with_floating), int(c.ddt_series is not None))
+                floating_mode(self.with_floating, cfg.rigid_algorithm), int(c.ddt_series is not None))
 
     def _blocks(self, m: int) -> int:
         return max(1, (m + self.block_size - 1) // self.block_size)

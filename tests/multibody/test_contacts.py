@@ -1,0 +1,215 @@
+"""Body–body contacts of the MuJoCo engine, no fluid: rebounds, Hertz impact, Coulomb sliding, resting contact.
+
+References: a ball dropped from h rebounds to e²·h; Hertz impact of a sphere (effective radius R, modulus E*,
+mass m, speed v): peak overlap δm = (15 m v²/(16 E* √R))^(2/5), peak force (4/3)·E*·√R·δm^(3/2), duration
+2.9432·δm/v (Johnson 1985, Contact Mechanics §11.4); a block sliding at v under Coulomb friction μ stops after
+v²/(2μg).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sphlink.multibody.contacts import (
+    ContactError,
+    ContactSettings,
+    Material,
+    combine,
+    damping_ratio,
+    effective_moduli,
+    restitution_of_damping,
+)
+from sphlink.multibody.geometry import BodyGeometry, CollisionShape, box_pieces
+from sphlink.multibody.interface import BodyLoads
+from sphlink.multibody.mujoco import MujocoEngine
+from sphlink.multibody.system import Body, MultibodySystem
+
+G = np.array([0.0, 0.0, -9.81])
+DP = 0.01
+R_SWEEP = 0.5 * DP
+STEEL = {"Kfric": 0.35, "Restitution_Coefficient": 0.8, "Young_Modulus": 2.1e9, "PoissonRatio": 0.3}
+
+
+def box_body(name: str, lo, hi, mass: float, kind: str = "floating", mat=None, v0=(0, 0, 0), imposefric=False,
+             r: float = R_SWEEP) -> Body:
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    s = hi - lo
+    inertia = mass / 12.0 * np.diag([s[1] ** 2 + s[2] ** 2, s[0] ** 2 + s[2] ** 2, s[0] ** 2 + s[1] ** 2])
+    return Body(name=name, mkbound=0, mk=10, kind=kind, mass=mass, center=0.5 * (lo + hi),
+                inertia=inertia if kind == "floating" else np.zeros((3, 3)), translation_dof=np.ones(3, bool),
+                rotation_dof=np.ones(3, bool), linearvelini=np.array(v0, float), angularvelini=np.zeros(3),
+                material=STEEL if mat is None else mat,
+                geometry=BodyGeometry(tuple(box_pieces(lo, hi, r)), r, imposefric))
+
+
+def ball_body(center, radius: float, mass: float, mat=None, v0=(0, 0, 0), r: float = R_SWEEP) -> Body:
+    c = np.asarray(center, float)
+    piece = CollisionShape("sphere", c, np.eye(3), np.array([radius + r]))
+    return Body(name="ball", mkbound=1, mk=11, kind="floating", mass=mass, center=c,
+                inertia=np.eye(3) * 0.4 * mass * radius ** 2, translation_dof=np.ones(3, bool),
+                rotation_dof=np.ones(3, bool), linearvelini=np.array(v0, float), angularvelini=np.zeros(3),
+                material=STEEL if mat is None else mat, geometry=BodyGeometry((piece,), r))
+
+
+def plate(mat=None, imposefric=False) -> Body:
+    """A fixed plate whose drawn top face is z = 0 (collision surface at z = r)."""
+    return box_body("plate", (-2, -2, -0.1), (2, 2, 0.0), 0.0, kind="fixed", mat=mat, imposefric=imposefric)
+
+
+def engine(bodies, method: str) -> MujocoEngine:
+    e = MujocoEngine()
+    e.configure(MultibodySystem(bodies=tuple(bodies), gravity=G, contacts=ContactSettings(method, 0.5, DP)))
+    return e
+
+
+def gravity_loads(e: MujocoEngine, g=G) -> BodyLoads:
+    m = np.array([b.mass for b in e.system.floating])
+    return BodyLoads(m[:, None] * np.asarray(g)[None, :], np.zeros((len(m), 3)))
+
+
+def run(e: MujocoEngine, t_end: float, dt: float, loads=None, every=None):
+    loads = gravity_loads(e) if loads is None else loads
+    t = 0.0
+    out = []
+    for k in range(int(round(t_end / dt))):
+        s = e.advance(t, dt, loads, commit=True)
+        t += dt
+        if every is not None:
+            out.append(every(e, s))
+        del k
+    return out
+
+
+# --------------------------------------------------------------------------- laws
+def test_restitution_mapping_inverts():
+    for e in (0.2, 0.5, 0.8, 0.95):
+        assert restitution_of_damping(damping_ratio(e)) == pytest.approx(e, abs=1e-9)
+    assert damping_ratio(1.0) == 0.0
+    # small damping: the familiar exp(-pi zeta / sqrt(1 - zeta^2))
+    z = damping_ratio(0.95)
+    assert restitution_of_damping(z) == pytest.approx(np.exp(-np.pi * z / np.sqrt(1 - z * z)), rel=0.02)
+
+
+def test_chrono_combination_rules():
+    a = Material(0.2, 0.9)
+    b = Material(0.5, 0.6)
+    assert combine(a, b) == (0.2, 0.6)
+    assert combine(a, Material(0.5, 0.6, imposefric=True)) == (0.5, 0.6)  # the imposing body's μ, even higher
+    assert combine(Material(0.2, 0.9, imposefric=True), Material(0.5, 0.6, imposefric=True))[0] == 0.2
+    ea, ga = effective_moduli(Material(0.2, 0.9, 2e9, 0.3), Material(0.2, 0.9, 2e9, 0.3))
+    assert ea == pytest.approx(2e9 / (2 * (1 - 0.09)))
+    assert ga == pytest.approx(2e9 / (4 * 1.7 * 1.3))
+
+
+def test_colliding_body_without_material_is_a_named_error():
+    b = ball_body((0, 0, 0.2), 0.05, 1.0, mat={"Kfric": 0.3})
+    with pytest.raises(ContactError, match="'ball'.*Restitution_Coefficient"):
+        engine([b, plate()], "NSC")
+    b = ball_body((0, 0, 0.2), 0.05, 1.0, mat={"Kfric": 0.3, "Restitution_Coefficient": 0.5})
+    with pytest.raises(ContactError, match="'ball'.*Young_Modulus"):
+        engine([b, plate()], "SMC")
+    with pytest.raises(ContactError, match="NSC"):
+        ContactSettings("XYZ")
+
+
+# --------------------------------------------------------------------------- rebounds
+@pytest.mark.parametrize("method", ["NSC", "SMC"])
+def test_sphere_rebounds_to_e2_h(method):
+    radius, h = 0.05, 0.1
+    c0 = h + radius + 2 * R_SWEEP  # the gap between the two collision surfaces is h
+    e = engine([ball_body((0, 0, c0), radius, 1.0), plate()], method)
+    zs = np.array(run(e, 0.75, 1e-4, every=lambda eng, s: s.center[0, 2]))
+    rest = c0 - h
+    low = int(np.argmin(zs))
+    apex = zs[low:].max() - rest
+    assert apex == pytest.approx(0.8 ** 2 * h, rel=0.05), (apex, 0.64 * h)
+
+
+def test_smc_impact_duration_and_peak_force_match_hertz():
+    mat = {"Kfric": 0.3, "Restitution_Coefficient": 1.0, "Young_Modulus": 1e7, "PoissonRatio": 0.3}
+    radius, mass, v = 0.05, 1.0, 0.5
+    c0 = radius + 2 * R_SWEEP + 1e-5
+    e = engine([ball_body((0, 0, c0), radius, mass, mat=mat, v0=(0, 0, -v)), plate(mat=mat)], "SMC")
+    dt = 5e-6
+    fz = np.array(run(e, 1e-2, dt, loads=BodyLoads(np.zeros((1, 3)), np.zeros((1, 3))),
+                      every=lambda eng, s: eng.report()["contact_force"][0, 2]))
+    e_star = 1.0 / (2 * (1 - 0.3 ** 2) / 1e7)
+    big_r = 1.0  # effective radius of the law (DualSPHysics sets 1 m)
+    d_max = (15 * mass * v ** 2 / (16 * e_star * np.sqrt(big_r))) ** 0.4
+    f_max = 4.0 / 3.0 * e_star * np.sqrt(big_r) * d_max ** 1.5
+    t_c = 2.9432 * d_max / v
+    duration = np.count_nonzero(fz > 0) * dt
+    assert fz.max() == pytest.approx(f_max, rel=0.10)
+    assert duration == pytest.approx(t_c, rel=0.10)
+    assert e.state().vel[0, 2] == pytest.approx(v, rel=0.02)  # elastic: leaves at the impact speed
+
+
+# --------------------------------------------------------------------------- friction
+def sliding_distance(method: str, plate_mat, box_mat, imposefric: bool, v: float = 1.0) -> float:
+    half = 0.05
+    z0 = half + 2 * R_SWEEP  # resting on the plate's collision surface
+    box = box_body("box", (-half, -half, z0 - half), (half, half, z0 + half), 1.0, mat=box_mat, v0=(v, 0, 0))
+    e = engine([box, plate(mat=plate_mat, imposefric=imposefric)], method)
+    xs = run(e, 0.8, 1e-4, every=lambda eng, s: s.center[0, 0])
+    return float(xs[-1])
+
+
+@pytest.mark.parametrize("method", ["NSC", "SMC"])
+def test_box_sliding_stops_after_v2_over_2mu_g(method):
+    mat = dict(STEEL, Kfric=0.3)
+    d = sliding_distance(method, mat, mat, False)
+    assert d == pytest.approx(1.0 / (2 * 0.3 * 9.81), rel=0.03)
+
+
+def test_imposefric_plate_imposes_its_friction_on_a_lower_one():
+    plate_mat = dict(STEEL, Kfric=0.4)
+    box_mat = dict(STEEL, Kfric=0.2)
+    d_min = sliding_distance("NSC", plate_mat, box_mat, False)  # min rule: 0.2
+    d_imp = sliding_distance("NSC", plate_mat, box_mat, True)  # the plate imposes 0.4
+    assert d_min == pytest.approx(1.0 / (2 * 0.2 * 9.81), rel=0.03)
+    assert d_imp == pytest.approx(1.0 / (2 * 0.4 * 9.81), rel=0.03)
+
+
+# --------------------------------------------------------------------------- resting contact
+@pytest.mark.parametrize("method", ["NSC", "SMC"])
+def test_resting_box_does_not_drift(method):
+    half = 0.05
+    z0 = half + 2 * R_SWEEP
+    e = engine([box_body("box", (-half, -half, z0 - half), (half, half, z0 + half), 1.0), plate()], method)
+    dt = 1e-3
+    run(e, 0.5, dt)
+    c1 = e.state().center[0].copy()
+    run(e, 10.0 if method == "NSC" else 2.0, dt)  # SMC: 2 s here, 10 s in the slow test below
+    c2 = e.state().center[0]
+    assert np.linalg.norm(c2 - c1) < 1e-4
+    assert abs(c2[2] - z0) < 0.1 * R_SWEEP  # rests on the collision surfaces, dp apart
+    # NSC reports MuJoCo's force of the last RK4 stage, SMC the mean over the substeps
+    np.testing.assert_allclose(e.report()["contact_force"][0], [0, 0, 9.81], atol=0.05 * 9.81)
+
+
+@pytest.mark.parametrize("method", ["NSC", "SMC"])
+def test_stack_of_three_boxes_is_stable(method):
+    half = 0.05
+    bodies = []
+    for k in range(3):
+        zc = half + 2 * R_SWEEP + k * (2 * half + 2 * R_SWEEP)
+        bodies.append(box_body(f"box{k}", (-half, -half, zc - half), (half, half, zc + half), 1.0))
+    e = engine(bodies + [plate()], method)
+    c0 = np.array([b.center for b in bodies])
+    run(e, 2.0, 1e-3)
+    s = e.state()
+    np.testing.assert_allclose(s.center, c0, atol=2e-4)
+    np.testing.assert_allclose(np.abs(s.quat[:, 0]), 1.0, atol=1e-6)
+    assert np.abs(s.vel).max() < 1e-3
+
+
+@pytest.mark.slow
+def test_resting_box_does_not_drift_smc_10s():
+    half = 0.05
+    z0 = half + 2 * R_SWEEP
+    e = engine([box_body("box", (-half, -half, z0 - half), (half, half, z0 + half), 1.0), plate()], "SMC")
+    run(e, 0.5, 1e-3)
+    c1 = e.state().center[0].copy()
+    run(e, 10.0, 1e-3)
+    assert np.linalg.norm(e.state().center[0] - c1) < 1e-4

@@ -1,0 +1,180 @@
+"""Collision geometry from drawn shapes and model files, case-level contact settings and errors, and the
+27-boxes-and-a-ball settling run (slow)."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sphlink.errors import CaseError
+from sphlink.multibody.geometry import (
+    BodyGeometry,
+    box_pieces,
+    convex_piece,
+    mesh_pieces,
+    read_model_file,
+    voxel_boxes,
+    write_vtk,
+)
+
+DATA = Path("/work/shared/data/dualsphysics_examples/chrono/02_Spring")
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_tank_faces_become_slabs_centred_on_the_particle_layers():
+    r = 0.01
+    pieces = box_pieces(np.zeros(3), np.array([1.0, 2.0, 0.5]), r, faces=["bottom", "left", "right", "front",
+                                                                          "back"])
+    assert len(pieces) == 5
+    bottom = pieces[0]
+    np.testing.assert_allclose(bottom.pos, [0.5, 1.0, 0.0])
+    np.testing.assert_allclose(bottom.size, [0.5 + r, 1.0 + r, r])  # 2r thick, the SPH surface both sides
+    solid = box_pieces(np.zeros(3), np.ones(3), r)[0]
+    np.testing.assert_allclose(solid.size, 0.5 + r)
+
+
+def test_convex_mesh_faces_move_out_by_r():
+    cube = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    pc = convex_piece(cube, 0.1)
+    v, _ = pc.mesh()
+    np.testing.assert_allclose(v.min(0), -0.1, atol=1e-9)
+    np.testing.assert_allclose(v.max(0), 1.1, atol=1e-9)
+
+
+def test_concave_mesh_is_decomposed_into_boxes_covering_it():
+    # an L-shaped prism (concave), from two boxes' meshes merged: use a voxel grid directly and via a mesh
+    grid = np.zeros((4, 4, 2), bool)
+    grid[:, :2] = True
+    grid[:2, 2:] = True
+    boxes = voxel_boxes(grid)
+    covered = np.zeros_like(grid)
+    for a, b in boxes:
+        assert not covered[a[0]:b[0] + 1, a[1]:b[1] + 1, a[2]:b[2] + 1].any()
+        covered[a[0]:b[0] + 1, a[1]:b[1] + 1, a[2]:b[2] + 1] = True
+    assert (covered == grid).all() and len(boxes) == 2
+    verts = np.array([[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [1, 2, 0], [0, 2, 0]], float)
+    top = verts + [0, 0, 1]
+    v = np.vstack([verts, top])
+    tris = [(0, 2, 1), (0, 3, 2), (0, 5, 3), (3, 5, 4), (6, 7, 8), (6, 8, 9), (6, 9, 11), (9, 10, 11)]
+    for i in range(6):
+        j = (i + 1) % 6
+        tris += [(i, j, 6 + j), (i, 6 + j, 6 + i)]
+    pieces, how = mesh_pieces(v, np.array(tris), 0.05, 0.1, closed=True)
+    assert "decomposition" in how and all(p.kind == "box" for p in pieces)
+    lo = np.min([p.pos - p.size for p in pieces], axis=0)
+    hi = np.max([p.pos + p.size for p in pieces], axis=0)
+    np.testing.assert_allclose(lo, [0, 0, 0], atol=0.05 + 1e-9)
+    np.testing.assert_allclose(hi, [2, 2, 1], atol=0.05 + 1e-9)
+    # nothing in the notch (x > 1.1, y > 1.1)
+    for p in pieces:
+        assert not ((p.pos - p.size)[0] > 1.1 - 1e-9 and (p.pos - p.size)[1] > 1.1 - 1e-9)
+
+
+def test_open_surface_becomes_prisms_and_vtk_is_written(tmp_path):
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], float)
+    pieces, how = mesh_pieces(v, np.array([(0, 1, 2), (0, 2, 3)]), 0.01, 0.02, closed=False)
+    assert how == "surface prisms" and len(pieces) == 2
+    path = write_vtk(tmp_path / "geo.vtk", [BodyGeometry(tuple(pieces), 0.01), None])
+    text = path.read_text()
+    assert text.startswith("# vtk DataFile") and "POLYGONS" in text and "SCALARS Body int 1" in text
+
+
+def test_obj_reader_and_missing_file(tmp_path):
+    obj = tmp_path / "tet.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n")
+    v, t = read_model_file(obj)
+    assert v.shape == (4, 3) and t.shape == (4, 3)
+    with pytest.raises(ValueError, match="was not found"):
+        read_model_file(tmp_path / "nope.obj")
+
+
+def test_bad_contactmethod_is_located():
+    from sphlink.case import load_case
+
+    with pytest.raises(CaseError, match="Only 0 or 1") as exc:
+        load_case(ROOT / "tests/cases/bad/chrono_contactmethod.xml")
+    assert "chrono_contactmethod.xml:" in str(exc.value)
+
+
+needs_data = pytest.mark.skipif(not DATA.is_dir(), reason=f"shared example data not found at {DATA}")
+
+
+@needs_data
+def test_missing_obj_modelfile_is_located(tmp_path):
+    from sphlink.case import load_case
+
+    text = (DATA / "CaseInitialMotion_Def.xml").read_text()
+    text = text.replace('<bodyfloating id="box" mkbound="53-54" modelfile="AutoActual" />',
+                        '<bodyfloating id="box" mkbound="53" modelfile="missing.obj" />'
+                        '<bodyfloating id="box54" mkbound="54" modelfile="AutoActual" />')
+    text = text.replace('idbody2="box54"', 'idbody2="box54"')
+    case = tmp_path / "Missing_Def.xml"
+    case.write_text(text)
+    (tmp_path / "Floating_Materials.xml").write_text((DATA / "Floating_Materials.xml").read_text())
+    with pytest.raises(CaseError, match="File was not found") as exc:
+        load_case(case)
+    assert "Missing_Def.xml:" in str(exc.value)
+
+
+@needs_data
+def test_spring_case_builds_collision_geometry_and_writes_contact_columns(tmp_path):
+    from sphlink.run import Simulation
+
+    sim = Simulation(DATA / "CaseInitialMotion_Def.xml", outdir=tmp_path, tmax=0.02)
+    system = sim.system
+    assert system.contacts is not None and system.contacts.method == "NSC"
+    box = next(b for b in system.bodies if b.name == "box53")
+    (piece,) = box.geometry.pieces
+    np.testing.assert_allclose(piece.size, 0.25 + 0.5 * 0.05)  # drawn 0.5 m box grown by distancedp*dp
+    domain = next(b for b in system.bodies if b.name == "domain")
+    assert len(domain.geometry.pieces) == 2 and domain.material["Kfric"] > 0
+    sim.run(progress=False)
+    rep = sim.coupling.engine.report()
+    assert rep["contact_force"].shape == (2, 3)
+
+
+def _spring_run(name: str, tmp_path: Path) -> dict[str, np.ndarray]:
+    from sphlink.run import Simulation
+
+    sim = Simulation(DATA / name, outdir=None)
+    sim.run(progress=False)
+    assert sim.solver.time == pytest.approx(sim.tmax)
+    rows = sim._body_rows
+    return {k: np.array([r[k] for r in rows]) for k in rows[0]}
+
+
+@pytest.mark.slow
+@needs_data
+def test_spring_cases_nsc_and_smc_run_to_the_end(tmp_path):
+    nsc = _spring_run("CaseInitialMotion_Def.xml", tmp_path)
+    smc = _spring_run("CaseInitialMotionSMC_Def.xml", tmp_path)
+    for res in (nsc, smc):
+        for mk in (53, 54):  # never below the floor's collision surface: centre >= 0.25 + dp/2 - r
+            assert res[f"mk{mk}_centerz"].min() > 0.25 + 0.025 - 0.025
+    # NOTE: DualSPHysics' reference has the SMC block bouncing higher than the NSC one; with restitution
+    # honoured by our NSC contacts it is the other way round (see the issue report), so no order is asserted.
+
+
+def _tank_module():
+    spec = importlib.util.spec_from_file_location("boxes_in_tank", ROOT / "examples/collisions/boxes_in_tank.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)  # type: ignore[union-attr]
+    return mod
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["NSC", "SMC"])
+def test_27_boxes_and_a_ball_settle_without_deep_overlap(method):
+    mod = _tank_module()
+    res = mod.settle(mod.build(method), 1.0, 1e-4)
+    assert res["deepest_m"] < 0.5 * mod.DP  # distancedp * dp
+    assert res["min_z"] > 0.0
+
+
+def test_boxes_in_tank_short_run_has_no_deep_overlap():
+    mod = _tank_module()
+    res = mod.settle(mod.build("NSC"), 0.1, 2e-4)
+    assert res["deepest_m"] < 0.5 * mod.DP

@@ -101,7 +101,7 @@ def test_buoyancy_2d_box_draft_half_height(tmp_path):
 
 @pytest.mark.slow
 def test_buoyancy_3d_box_draft_half_height():
-    sim = Simulation(CASE3D, None)
-    z_eq, level, height = settle(sim, 3.0, 0.3)
+    sim = Simulation(CASE3D, None, cell_mode="half")
+    z_eq, level, height = settle(sim, 2.5, 0.2)
     err = draft_error(z_eq, level, height)
     assert abs(err) < 0.03, f"draft error {err:+.2%}"

@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- sphlink example: a 3D box of density 500 kg/m3 released with its bottom at the still-water level of a
-     0.9 m x 0.9 m tank filled to 0.3 m; it sinks towards its equilibrium draft (half its height) and heaves.
+     0.64 m x 0.64 m tank filled to 0.3 m; it sinks towards its equilibrium draft (half its height) and heaves.
      Lattice nodes every dp = 0.02 m: the water's top row is at z = 0.30 (surface at 0.31); the box's
-     13 x 13 x 9 particles span x, y 0.32-0.56 and z 0.32-0.48: a 0.26 m x 0.26 m x 0.18 m body (particle
+     13 x 13 x 9 particles span x, y 0.20-0.44 and z 0.32-0.48: a 0.26 m x 0.26 m x 0.18 m body (particle
      volumes) whose bottom (0.31) touches the surface.  Heave only (translationDOF 0 0 1, no rotation), so the
      test measures buoyancy, not roll stability.  Used by the slow buoyancy test (tests/test_buoyancy.py). -->
 <case>
@@ -24,7 +24,7 @@
             <definition dp="0.02">
                 <pointref x="0" y="0" z="0" />
                 <pointmin x="-0.1" y="-0.1" z="-0.1" />
-                <pointmax x="1.0" y="1.0" z="0.8" />
+                <pointmax x="0.74" y="0.74" z="0.8" />
             </definition>
             <commands>
                 <mainlist>
@@ -32,19 +32,19 @@
                     <drawbox>
                         <boxfill>bottom | left | right | front | back</boxfill>
                         <point x="0" y="0" z="0" />
-                        <size x="0.9" y="0.9" z="0.6" />
+                        <size x="0.64" y="0.64" z="0.6" />
                     </drawbox>
                     <setmkbound mk="1" />
                     <drawbox>
                         <boxfill>solid</boxfill>
-                        <point x="0.32" y="0.32" z="0.32" />
+                        <point x="0.2" y="0.2" z="0.32" />
                         <size x="0.24" y="0.24" z="0.16" />
                     </drawbox>
                     <setmkfluid mk="0" />
                     <fillbox x="0.1" y="0.1" z="0.1">
                         <modefill>void</modefill>
                         <point x="0" y="0" z="0" />
-                        <size x="0.9" y="0.9" z="0.3" />
+                        <size x="0.64" y="0.64" z="0.3" />
                     </fillbox>
                 </mainlist>
             </commands>

@@ -6,7 +6,9 @@ and heaves; its equilibrium centre is the constant of a damped-oscillation fit o
 is the mean, over the last two seconds, of the top fluid particle (+dp/2) of the columns far from the body.
 
 Tolerances from the issue: 2 % in 2-D, 3 % in 3-D. Measured (sphlink 0.1, extrapolated floating density):
-2-D dp = 0.02 m (H/dp = 11): -1.4 %; DualSPHysics' continuity density (FloatingDensity.CONTINUITY) gives -8 %.
+2-D dp = 0.02 m (H/dp = 11): -1.4 % (dp = 0.01: -0.8 %); DualSPHysics' continuity density
+(FloatingDensity.CONTINUITY) gives -8.4 % (-4.8 %). 3-D, dp = 0.02 m: a 13-layer cube passes 3 %; a 9-layer
+box (draft 4.5 dp) gave -3.6 %: the error is a fraction of dp, so it needs H/dp >~ 12.
 """
 
 from __future__ import annotations
@@ -96,6 +98,7 @@ def test_buoyancy_2d_box_draft_half_height(tmp_path):
     sim = Simulation(heave_only_2d(tmp_path), None)
     z_eq, level, height = settle(sim, 5.0, 0.35)
     err = draft_error(z_eq, level, height)
+    print(f"2-D draft error {err:+.2%}")
     assert abs(err) < 0.02, f"draft error {err:+.2%}"
 
 
@@ -104,4 +107,5 @@ def test_buoyancy_3d_box_draft_half_height():
     sim = Simulation(CASE3D, None, cell_mode="half")
     z_eq, level, height = settle(sim, 2.5, 0.2)
     err = draft_error(z_eq, level, height)
+    print(f"3-D draft error {err:+.2%}")
     assert abs(err) < 0.03, f"draft error {err:+.2%}"

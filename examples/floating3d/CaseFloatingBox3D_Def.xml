@@ -2,7 +2,7 @@
 <!-- sphlink example: a 3D box of density 500 kg/m3 released with its bottom at the still-water level of a
      0.64 m x 0.64 m tank filled to 0.3 m; it sinks towards its equilibrium draft (half its height) and heaves.
      Lattice nodes every dp = 0.02 m: the water's top row is at z = 0.30 (surface at 0.31); the box's
-     13 x 13 x 9 particles span x, y 0.20-0.44 and z 0.32-0.48: a 0.26 m x 0.26 m x 0.18 m body (particle
+     13 x 13 x 13 particles span x, y 0.20-0.44 and z 0.32-0.56: a 0.26 m cube (particle
      volumes) whose bottom (0.31) touches the surface.  Heave only (translationDOF 0 0 1, no rotation), so the
      test measures buoyancy, not roll stability.  Used by the slow buoyancy test (tests/test_buoyancy.py). -->
 <case>
@@ -38,7 +38,7 @@
                     <drawbox>
                         <boxfill>solid</boxfill>
                         <point x="0.2" y="0.2" z="0.32" />
-                        <size x="0.24" y="0.24" z="0.16" />
+                        <size x="0.24" y="0.24" z="0.24" />
                     </drawbox>
                     <setmkfluid mk="0" />
                     <fillbox x="0.1" y="0.1" z="0.1">

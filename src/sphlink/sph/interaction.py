@@ -78,6 +78,18 @@ _FIXED = int(ParticleKind.FIXED)
 _FLOATING = int(ParticleKind.FLOATING)
 
 
+@njit(inline="always")
+def prepare_particle_at(i, pos, vel, rho, rhop0, b, gamma, x, y, z, vx, vy, vz, press):
+    """Particle i's position/velocity components into the SoA arrays and its Tait pressure [Pa]."""
+    x[i] = pos[i, 0]
+    y[i] = pos[i, 1]
+    z[i] = pos[i, 2]
+    vx[i] = vel[i, 0]
+    vy[i] = vel[i, 1]
+    vz[i] = vel[i, 2]
+    press[i] = np.float32(tait_pressure(np.float64(rho[i]), rhop0, b, gamma))
+
+
 @dual_kernel(PARALLEL_MIN_LIGHT, fastmath=FASTMATH)
 def prepare_interaction(pos, vel, rho, n, rhop0, b, gamma, x, y, z, vx, vy, vz, press):
     """Split ``pos`` (n,3) float64 and ``vel`` (n,3) float32 into contiguous components, compute pressure.
@@ -85,13 +97,7 @@ def prepare_interaction(pos, vel, rho, n, rhop0, b, gamma, x, y, z, vx, vy, vz, 
     The pair loops read contiguous 1-D arrays (vectorisable loads); ``press`` [Pa] is the Tait pressure.
     """
     for i in prange(n):
-        x[i] = pos[i, 0]
-        y[i] = pos[i, 1]
-        z[i] = pos[i, 2]
-        vx[i] = vel[i, 0]
-        vy[i] = vel[i, 1]
-        vz[i] = vel[i, 2]
-        press[i] = np.float32(tait_pressure(np.float64(rho[i]), rhop0, b, gamma))
+        prepare_particle_at(i, pos, vel, rho, rhop0, b, gamma, x, y, z, vx, vy, vz, press)
 
 
 @njit(inline="always", fastmath=FASTMATH)

@@ -206,7 +206,100 @@ def _default_domain(cfg: SphConfig, pos: np.ndarray) -> tuple[np.ndarray, np.nda
     return pos.min(axis=0) - margin, pos.max(axis=0) + margin
 
 
-class Solver:
+class StepBookkeeping:
+    """Host-side logic shared by :class:`Solver` and the GPU solver (``sphlink.sph.gpu.GpuSolver``): the step
+    driver and its :class:`StepInfo`, the time-step choice, exclusion counters and blow-up messages.
+
+    A subclass provides ``config``, ``constants``, ``nb``, ``n_fluid0``, ``time``, ``nstep``, ``_red``,
+    ``_dtmin_warn``, the ``n_out_*`` counters, ``excluded``, ``state`` and ``_step_verlet``/``_step_symplectic``
+    (each returning ``(dt, dt_next)``), and ``_particle_counts()`` = (particles, fluid particles).
+    """
+
+    def step(self) -> StepInfo:
+        """Advance one time step; return its :class:`StepInfo`.
+
+        Raises:
+            SimulationError: the run blew up (see the module docstring).
+        """
+        before = (self.n_out_pos, self.n_out_rho, self.n_out_move)
+        if self.config.step_algorithm == StepAlgorithm.VERLET:
+            dt, dt_next = self._step_verlet()
+        else:
+            dt, dt_next = self._step_symplectic()
+        self.time += dt
+        self.nstep += 1
+        self.last_dt = dt
+        n, n_fluid = self._particle_counts()
+        return StepInfo(nstep=self.nstep, time=self.time, dt=dt, dt_next=dt_next,
+                        dt_adjusted=self._red.dt_adjusted, n=n, n_fluid=n_fluid,
+                        out_pos=self.n_out_pos - before[0], out_rho=self.n_out_rho - before[1],
+                        out_move=self.n_out_move - before[2], vel_max=self._red.vel_max,
+                        ace_max=self._red.ace_max, visc_dt_max=self._red.visc_dt_max)
+
+    def run_until(self, t_end: float, *, max_steps: int | None = None) -> int:
+        """Step until ``time >= t_end`` [s] (or ``max_steps`` steps); return the number of steps done."""
+        done = 0
+        while self.time < t_end and (max_steps is None or done < max_steps):
+            self.step()
+            done += 1
+        return done
+
+    @property
+    def nout(self) -> int:
+        """Fluid particles excluded so far (all reasons)."""
+        return self.n_out_pos + self.n_out_rho + self.n_out_move
+
+    @property
+    def n_bound(self) -> int:
+        """Number of fixed and moving boundary particles (they occupy ``[0, n_bound)``)."""
+        return self.nb
+
+    def _raise_nonfinite_rows(self, name: str, arr: np.ndarray) -> None:
+        """Raise the blow-up error for the first particle whose row of ``arr`` is not finite."""
+        flat = arr.reshape(arr.shape[0], -1)
+        bad = np.nonzero(~np.all(np.isfinite(flat), axis=1))[0]
+        k = int(bad[0]) if bad.size else 0
+        st = self.state
+        kind = ParticleKind(int(st.ptype[k])).name.lower()
+        raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): non-finite {name} "
+                              f"({bad.size} particles), e.g. {kind} particle idp={int(st.idp[k])} at "
+                              f"{st.pos[k].tolist()}")
+
+    def _time_step(self, *, final: bool) -> float:
+        """dt from the last interaction's maxima (sph.md 1.10); ``final`` marks the dt that ends a step."""
+        cfg = self.config
+        c = self.constants
+        r = self._red
+        terms = variable_dt(h=cfg.h, cs0=c.cs0, cfl=cfg.cflnumber, ace_max=r.ace_max, vel_max=r.vel_max,
+                            visc_dt_max=r.visc_dt_max, dt_min=c.dt_min, dt_fixed=cfg.dt_fixed)
+        if not math.isfinite(terms.dt):
+            raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): the time step is {terms.dt} "
+                                  f"(AceMax={r.ace_max:g}, VelMax={r.vel_max:g}, ViscDtMax={r.visc_dt_max:g})")
+        r.dt_adjusted = terms.adjusted
+        if terms.adjusted:
+            self.n_dt_adjusted += 1
+            if final and self.n_dt_adjusted >= self._dtmin_warn:
+                _log.warning("%d time steps adjusted to DtMin=%g (t=%g, step %d)", self.n_dt_adjusted,
+                             c.dt_min, self.time, self.nstep + 1)
+                self._dtmin_warn *= _DTMIN_WARN_FACTOR
+        return terms.dt
+
+    def _record_exclusion(self, rec: ExcludedParticles) -> None:
+        """Count and log the fluid particles of ``rec`` leaving the run; stop if no fluid is left."""
+        reason = rec.reason
+        self.excluded.append(rec)
+        self.n_out_pos += int(np.count_nonzero(reason == OUT_POS))
+        self.n_out_rho += int(np.count_nonzero(reason == OUT_RHO))
+        self.n_out_move += int(np.count_nonzero(reason == OUT_MOVE))
+        _log.debug("step %d: excluded %d fluid particles (%s)", self.nstep + 1, reason.size,
+                   ", ".join(f"{OUT_REASONS[r]}: {int(np.count_nonzero(reason == r))}" for r in np.unique(reason)))
+        if self.n_fluid0 > 0 and self.nout >= self.n_fluid0:
+            raise SimulationError(f"step {self.nstep + 1} (t={rec.time:.6g} s): all {self.n_fluid0} fluid particles "
+                                  f"have been excluded (position: {self.n_out_pos}, density: {self.n_out_rho}, "
+                                  f"motion: {self.n_out_move})")
+
+
+class Solver(StepBookkeeping):
     """DualSPHysics-like WCSPH solver over particle arrays.
 
     Args:
@@ -352,45 +445,9 @@ class Solver:
         self.compile_time = _time.perf_counter() - t0  #: seconds spent compiling/loading the kernels
 
     # ------------------------------------------------------------------ public
-    def step(self) -> StepInfo:
-        """Advance one time step; return its :class:`StepInfo`.
-
-        Raises:
-            SimulationError: the run blew up (see the module docstring).
-        """
-        before = (self.n_out_pos, self.n_out_rho, self.n_out_move)
-        if self.config.step_algorithm == StepAlgorithm.VERLET:
-            dt, dt_next = self._step_verlet()
-        else:
-            dt, dt_next = self._step_symplectic()
-        self.time += dt
-        self.nstep += 1
-        self.last_dt = dt
+    def _particle_counts(self) -> tuple[int, int]:
         st = self.state
-        return StepInfo(nstep=self.nstep, time=self.time, dt=dt, dt_next=dt_next,
-                        dt_adjusted=self._red.dt_adjusted, n=st.n,
-                        n_fluid=int(np.count_nonzero(st.ptype == ParticleKind.FLUID)),
-                        out_pos=self.n_out_pos - before[0], out_rho=self.n_out_rho - before[1],
-                        out_move=self.n_out_move - before[2], vel_max=self._red.vel_max,
-                        ace_max=self._red.ace_max, visc_dt_max=self._red.visc_dt_max)
-
-    def run_until(self, t_end: float, *, max_steps: int | None = None) -> int:
-        """Step until ``time >= t_end`` [s] (or ``max_steps`` steps); return the number of steps done."""
-        done = 0
-        while self.time < t_end and (max_steps is None or done < max_steps):
-            self.step()
-            done += 1
-        return done
-
-    @property
-    def nout(self) -> int:
-        """Fluid particles excluded so far (all reasons)."""
-        return self.n_out_pos + self.n_out_rho + self.n_out_move
-
-    @property
-    def n_bound(self) -> int:
-        """Number of fixed and moving boundary particles (they occupy ``[0, n_bound)``)."""
-        return self.nb
+        return st.n, int(np.count_nonzero(st.ptype == ParticleKind.FLUID))
 
     # ------------------------------------------------------------------ steps
     def _step_verlet(self) -> tuple[float, float]:
@@ -521,34 +578,7 @@ class Solver:
             if getattr(st, name).shape[0] != n:
                 raise ValueError(f"ParticleState.{name} has {getattr(st, name).shape[0]} rows, expected {n}")
 
-    def _raise_nonfinite(self, name: str, arr: np.ndarray) -> None:
-        flat = arr.reshape(arr.shape[0], -1)
-        bad = np.nonzero(~np.all(np.isfinite(flat), axis=1))[0]
-        k = int(bad[0]) if bad.size else 0
-        st = self.state
-        kind = ParticleKind(int(st.ptype[k])).name.lower()
-        raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): non-finite {name} "
-                              f"({bad.size} particles), e.g. {kind} particle idp={int(st.idp[k])} at "
-                              f"{st.pos[k].tolist()}")
-
-    def _time_step(self, *, final: bool) -> float:
-        """dt from the last interaction's maxima (sph.md 1.10); ``final`` marks the dt that ends a step."""
-        cfg = self.config
-        c = self.constants
-        r = self._red
-        terms = variable_dt(h=cfg.h, cs0=c.cs0, cfl=cfg.cflnumber, ace_max=r.ace_max, vel_max=r.vel_max,
-                            visc_dt_max=r.visc_dt_max, dt_min=c.dt_min, dt_fixed=cfg.dt_fixed)
-        if not math.isfinite(terms.dt):
-            raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): the time step is {terms.dt} "
-                                  f"(AceMax={r.ace_max:g}, VelMax={r.vel_max:g}, ViscDtMax={r.visc_dt_max:g})")
-        r.dt_adjusted = terms.adjusted
-        if terms.adjusted:
-            self.n_dt_adjusted += 1
-            if final and self.n_dt_adjusted >= self._dtmin_warn:
-                _log.warning("%d time steps adjusted to DtMin=%g (t=%g, step %d)", self.n_dt_adjusted,
-                             c.dt_min, self.time, self.nstep + 1)
-                self._dtmin_warn *= _DTMIN_WARN_FACTOR
-        return terms.dt
+    _raise_nonfinite = StepBookkeeping._raise_nonfinite_rows
 
     def _shifting(self, dt: float) -> bool:
         cfg = self.config
@@ -655,22 +685,12 @@ class Solver:
         n = st.n
         out = self._out_code[:n]
         gone = np.nonzero(out != OUT_NONE)[0]
-        reason = out[gone].copy()
         rec = ExcludedParticles(step=self.nstep + 1, time=t_record,
                                 idp=st.idp[gone].copy(), pos=st.pos[gone].copy(), vel=st.vel[gone].copy(),
-                                rho=st.rho[gone].copy(), reason=reason)
-        self.excluded.append(rec)
-        self.n_out_pos += int(np.count_nonzero(reason == OUT_POS))
-        self.n_out_rho += int(np.count_nonzero(reason == OUT_RHO))
-        self.n_out_move += int(np.count_nonzero(reason == OUT_MOVE))
-        _log.debug("step %d: excluded %d fluid particles (%s)", self.nstep + 1, gone.size,
-                   ", ".join(f"{OUT_REASONS[r]}: {int(np.count_nonzero(reason == r))}" for r in np.unique(reason)))
+                                rho=st.rho[gone].copy(), reason=out[gone].copy())
         keep = np.nonzero(out == OUT_NONE)[0]
         self._permute(keep, symplectic_pre)
-        if self.n_fluid0 > 0 and not np.any(self.state.ptype == ParticleKind.FLUID):
-            raise SimulationError(f"step {self.nstep + 1} (t={t_record:.6g} s): all {self.n_fluid0} fluid particles "
-                                  f"have been excluded (position: {self.n_out_pos}, density: {self.n_out_rho}, "
-                                  f"motion: {self.n_out_move})")
+        self._record_exclusion(rec)
 
     def _permute(self, perm: np.ndarray, symplectic_pre: bool) -> None:
         """Apply ``perm`` (new -> old index, length = new n) to every particle array."""

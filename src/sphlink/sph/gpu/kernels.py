@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from numba import config, cuda, float64, njit
 
 from sphlink.sph import boundary as _boundary
@@ -33,6 +32,7 @@ from sphlink.sph import cells as _cells
 from sphlink.sph import eos as _eos
 from sphlink.sph import floating as _floating
 from sphlink.sph import integrators as _integrators
+from sphlink.sph import interaction as _interaction
 from sphlink.sph import viscosity as _viscosity
 from sphlink.sph._jit import python_twin
 from sphlink.sph.config import ParticleKind
@@ -68,6 +68,7 @@ corrector_bound_at = _device(_integrators.corrector_bound_at)
 corrector_fluid_at = _device(_integrators.corrector_fluid_at)
 shifting_at = _device(_integrators.shifting_at)
 sps_tau = _device(_viscosity.sps_tau)
+prepare_particle_at = _device(_interaction.prepare_particle_at)
 
 #: Threads per block of the reduction kernels (their shared arrays are sized by it; a power of two).
 RED_THREADS = 128
@@ -295,13 +296,7 @@ def k_prepare(pos, vel, rho, n, rhop0, b, gamma, x, y, z, vx, vy, vz, press):
     """SoA position/velocity components and the Tait pressure (as ``interaction.prepare_interaction``)."""
     i = cuda.grid(1)
     if i < n:
-        x[i] = pos[i, 0]
-        y[i] = pos[i, 1]
-        z[i] = pos[i, 2]
-        vx[i] = vel[i, 0]
-        vy[i] = vel[i, 1]
-        vz[i] = vel[i, 2]
-        press[i] = np.float32(tait_pressure(float64(rho[i]), rhop0, b, gamma))
+        prepare_particle_at(i, pos, vel, rho, rhop0, b, gamma, x, y, z, vx, vy, vz, press)
 
 
 @cuda.jit

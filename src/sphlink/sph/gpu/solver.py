@@ -46,11 +46,9 @@ from sphlink.sph.config import (
 from sphlink.sph.constants import DerivedConstants, derive_constants
 from sphlink.sph.gpu import kernels as K
 from sphlink.sph.gpu._device import require_cuda
-from sphlink.sph.integrators import OUT_MOVE, OUT_POS, OUT_REASONS, OUT_RHO
 from sphlink.sph.motion import MotionProvider
-from sphlink.sph.solver import _DTMIN_WARN_FACTOR, TIMER_KEYS, ExcludedParticles, StepInfo, _default_domain, _Reductions
+from sphlink.sph.solver import TIMER_KEYS, ExcludedParticles, StepBookkeeping, _default_domain, _Reductions
 from sphlink.sph.state import ParticleState
-from sphlink.sph.timestep import variable_dt
 
 _log = logging.getLogger(__name__)
 
@@ -66,7 +64,7 @@ WRENCH_CHUNKS = 1024
 _PARTICLE_FIELDS = ("pos", "vel", "rho", "ptype", "mk", "idp", "mass")
 
 
-class GpuSolver:
+class GpuSolver(StepBookkeeping):
     """DualSPHysics-like WCSPH solver on a CUDA GPU, with the interface of :class:`~sphlink.sph.solver.Solver`.
 
     Args:
@@ -279,16 +277,6 @@ class GpuSolver:
             return np.zeros((self.n, 3), np.float32)
         return self._aux["wall_ace"][:self.n].copy_to_host()
 
-    @property
-    def nout(self) -> int:
-        """Fluid particles excluded so far (all reasons)."""
-        return self.n_out_pos + self.n_out_rho + self.n_out_move
-
-    @property
-    def n_bound(self) -> int:
-        """Number of fixed and moving boundary particles (they occupy ``[0, n_bound)``)."""
-        return self.nb
-
     def device_bytes(self) -> int:
         """Bytes of device memory held by the solver's arrays."""
         total = 0
@@ -299,34 +287,8 @@ class GpuSolver:
                 total += sum(int(a.nbytes) for a in v.values() if hasattr(a, "copy_to_host"))
         return total
 
-    def step(self) -> StepInfo:
-        """Advance one time step; return its :class:`~sphlink.sph.solver.StepInfo`.
-
-        Raises:
-            SimulationError: the run blew up (see :mod:`sphlink.sph.solver`).
-        """
-        before = (self.n_out_pos, self.n_out_rho, self.n_out_move)
-        if self.verlet:
-            dt, dt_next = self._step_verlet()
-        else:
-            dt, dt_next = self._step_symplectic()
-        self.time += dt
-        self.nstep += 1
-        self.last_dt = dt
-        return StepInfo(nstep=self.nstep, time=self.time, dt=dt, dt_next=dt_next,
-                        dt_adjusted=self._red.dt_adjusted, n=self.n,
-                        n_fluid=self.n_fluid0 - self.nout,
-                        out_pos=self.n_out_pos - before[0], out_rho=self.n_out_rho - before[1],
-                        out_move=self.n_out_move - before[2], vel_max=self._red.vel_max,
-                        ace_max=self._red.ace_max, visc_dt_max=self._red.visc_dt_max)
-
-    def run_until(self, t_end: float, *, max_steps: int | None = None) -> int:
-        """Step until ``time >= t_end`` [s] (or ``max_steps`` steps); return the number of steps done."""
-        done = 0
-        while self.time < t_end and (max_steps is None or done < max_steps):
-            self.step()
-            done += 1
-        return done
+    def _particle_counts(self) -> tuple[int, int]:
+        return self.n, self.n_fluid0 - self.nout
 
     # ------------------------------------------------------------------ steps
     def _step_verlet(self) -> tuple[float, float]:
@@ -454,33 +416,7 @@ class GpuSolver:
     def _raise_nonfinite(self, name: str, key: str) -> None:
         n = self.n
         src = {"ace": self._ace, "ar": self._ar, "visc": self._visc}.get(key)
-        arr = (src if src is not None else self.d[key])[:n].copy_to_host()
-        flat = arr.reshape(arr.shape[0], -1)
-        bad = np.nonzero(~np.all(np.isfinite(flat), axis=1))[0]
-        k = int(bad[0]) if bad.size else 0
-        st = self.state
-        kind = ParticleKind(int(st.ptype[k])).name.lower()
-        raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): non-finite {name} "
-                              f"({bad.size} particles), e.g. {kind} particle idp={int(st.idp[k])} at "
-                              f"{st.pos[k].tolist()}")
-
-    def _time_step(self, *, final: bool) -> float:
-        cfg = self.config
-        c = self.constants
-        r = self._red
-        terms = variable_dt(h=cfg.h, cs0=c.cs0, cfl=cfg.cflnumber, ace_max=r.ace_max, vel_max=r.vel_max,
-                            visc_dt_max=r.visc_dt_max, dt_min=c.dt_min, dt_fixed=cfg.dt_fixed)
-        if not math.isfinite(terms.dt):
-            raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): the time step is {terms.dt} "
-                                  f"(AceMax={r.ace_max:g}, VelMax={r.vel_max:g}, ViscDtMax={r.visc_dt_max:g})")
-        r.dt_adjusted = terms.adjusted
-        if terms.adjusted:
-            self.n_dt_adjusted += 1
-            if final and self.n_dt_adjusted >= self._dtmin_warn:
-                _log.warning("%d time steps adjusted to DtMin=%g (t=%g, step %d)", self.n_dt_adjusted,
-                             c.dt_min, self.time, self.nstep + 1)
-                self._dtmin_warn *= _DTMIN_WARN_FACTOR
-        return terms.dt
+        self._raise_nonfinite_rows(name, (src if src is not None else self.d[key])[:n].copy_to_host())
 
     def _shifting(self, dt: float) -> bool:
         cfg = self.config
@@ -638,17 +574,8 @@ class GpuSolver:
         rec = ExcludedParticles(step=self.nstep + 1, time=t_record, idp=d["idp"][sl].copy_to_host(),
                                 pos=d["pos"][sl].copy_to_host(), vel=d["vel"][sl].copy_to_host(),
                                 rho=d["rho"][sl].copy_to_host(), reason=code)
-        self.excluded.append(rec)
-        self.n_out_pos += int(np.count_nonzero(code == OUT_POS))
-        self.n_out_rho += int(np.count_nonzero(code == OUT_RHO))
-        self.n_out_move += int(np.count_nonzero(code == OUT_MOVE))
-        _log.debug("step %d: excluded %d fluid particles (%s)", self.nstep + 1, n - n_keep,
-                   ", ".join(f"{OUT_REASONS[r]}: {int(np.count_nonzero(code == r))}" for r in np.unique(code)))
         self.n = n_keep
-        if self.n_fluid0 > 0 and self.nout >= self.n_fluid0:
-            raise SimulationError(f"step {self.nstep + 1} (t={t_record:.6g} s): all {self.n_fluid0} fluid particles "
-                                  f"have been excluded (position: {self.n_out_pos}, density: {self.n_out_rho}, "
-                                  f"motion: {self.n_out_move})")
+        self._record_exclusion(rec)
 
     def _out_code_sorted(self, start: int, stop: int) -> np.ndarray:
         """Exclusion codes of the sorted particles ``[start, stop)`` (``_out_code`` is in the old order)."""

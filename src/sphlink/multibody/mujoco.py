@@ -135,6 +135,17 @@ class MujocoEngine:
         self._link_joints = {name: [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in js]
                              for name, js in self._link_joint_names.items()}
         self._tendon = {name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, name) for name in self._tendon_names}
+        # free bodies' joints as (joint id, world axis or -1 for a ball), for imposed velocities
+        self._free_joints = {i: [(mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, jn),
+                                  -1 if jn.endswith("_r") else int(jn[-1])) for jn in names]
+                             for i, names in self._free_joint_names.items()}
+        self._imposed = [k for k, i in enumerate(self._float_bodies)
+                         if system.bodies[i].linearvel is not None or system.bodies[i].angularvel is not None]
+        for k in list(self._imposed):
+            if self._float_bodies[k] not in self._free_joints:
+                self.warnings.append(f"body {system.bodies[self._float_bodies[k]].name!r}: imposed velocities "
+                                     "need a body without links; ignored")
+                self._imposed.remove(k)
         mujoco.mj_forward(m, self.data)
         self._set_initial_velocities(system)
         self._commit_save()
@@ -154,6 +165,7 @@ class MujocoEngine:
         joint_links = [lk for lk in system.links if lk.kind in ("hinge", "spheric", "pointline")]
         pulleys = [lk for lk in system.links if lk.kind == "pulley"]
         self._link_joint_names: dict[str, list[str]] = {}
+        self._free_joint_names: dict[int, list[str]] = {}
         self._tendon_names: list[str] = []
         nodes: dict[int, _Node] = {}
         equalities: list[str] = []
@@ -356,7 +368,6 @@ class MujocoEngine:
                     names.append(f"b{i}_r{a}")
         if not joints:  # fully locked: MuJoCo needs no joint; the body stays put
             pass
-        self._free_joint_names = getattr(self, "_free_joint_names", {})
         self._free_joint_names[i] = names
         return _Node(i, None, joints, None)
 
@@ -465,29 +476,19 @@ class MujocoEngine:
 
     def _impose_velocities(self, t: float) -> bool:
         """Overwrite the imposed velocity components (world frame) of free bodies; True if any."""
-        d = self.data
-        any_imposed = False
-        free = getattr(self, "_free_joint_names", {})
-        for k, i in enumerate(self._float_bodies):
+        m, d = self.model, self.data
+        for k in self._imposed:
+            i = self._float_bodies[k]
             b = self.system.bodies[i]  # type: ignore[union-attr]
             lv = series_value(b.linearvel, t)
             av = series_value(b.angularvel, t)
-            if lv is None and av is None:
-                continue
-            if i not in free:
-                self.warnings.append(f"body {b.name!r}: imposed velocities need a body without links; ignored")
-                continue
-            any_imposed = True
-            for jn in free[i]:
-                jid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, jn)
-                adr = self.model.jnt_dofadr[jid]
-                jt = self.model.jnt_type[jid]
+            for jid, a in self._free_joints[i]:
+                adr = m.jnt_dofadr[jid]
+                jt = m.jnt_type[jid]
                 if jt == mujoco.mjtJoint.mjJNT_SLIDE and lv is not None:
-                    a = int(jn[-1])
                     if not math.isnan(lv[a]):
                         d.qvel[adr] = lv[a]
                 elif jt == mujoco.mjtJoint.mjJNT_HINGE and av is not None:
-                    a = int(jn[-1])
                     if not math.isnan(av[a]):
                         d.qvel[adr] = av[a]
                 elif jt == mujoco.mjtJoint.mjJNT_BALL and av is not None:
@@ -495,7 +496,7 @@ class MujocoEngine:
                     w_world = rot @ d.qvel[adr:adr + 3]
                     w_world = np.where(np.isnan(av), w_world, av)
                     d.qvel[adr:adr + 3] = rot.T @ w_world
-        return any_imposed
+        return bool(self._imposed)
 
     # ------------------------------------------------------------------ protocol
     def state(self) -> BodyStates:

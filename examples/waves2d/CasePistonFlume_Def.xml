@@ -7,7 +7,10 @@
      to x = 9 m and up a 1:10 beach to x = 19 m. Truncated to about 17 k fluid particles (about 20 min on one
      core for 9.8 s): the analysis only uses the waves at the gauges (x = 1.5, 2.5, 3.5 m) after the ramp has
      passed, t > T + x/cg, and before the wall reflection comes back, t < (2*10.5 - x)/cg, with the group
-     velocity cg = 1.81 m/s: windows of 3.5, 3.2 and 2.9 periods. -->
+     velocity cg = 1.81 m/s: windows of 3.5, 3.2 and 2.9 periods.
+     The bottom and the end wall are solid, 0.08 m thick (5 particle layers), instead of one layer, so the case
+     can also run with the extrapolated wall density (option wall-density extrapolated), which needs walls
+     of at least two layers (with DBC the waves come out 3-5 % low here either way). -->
 <case>
     <casedef>
         <constantsdef>
@@ -43,9 +46,14 @@
                     </drawbox>
                     <setmkbound mk="0" />
                     <drawbox>
-                        <boxfill>bottom | right</boxfill>
-                        <point x="-0.5" y="-1" z="0" />
-                        <size x="11.0" y="2" z="1.0" />
+                        <boxfill>solid</boxfill>
+                        <point x="-0.5" y="-1" z="-0.08" />
+                        <size x="11.08" y="2" z="0.08" />
+                    </drawbox>
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="10.5" y="-1" z="-0.08" />
+                        <size x="0.08" y="2" z="1.08" />
                     </drawbox>
                     <setmkfluid mk="0" />
                     <fillbox x="0.5" y="0" z="0.05">

@@ -144,6 +144,9 @@ def gencase(case: Path, outdir: Path) -> None:
 @click.option("--floating-density", type=click.Choice(["extrapolated", "continuity"]), default="extrapolated",
               show_default=True, help="floating particles' density: extrapolated from the fluid (right buoyancy) "
               "or DualSPHysics' continuity equation")
+@click.option("--wall-density", type=click.Choice(["continuity", "extrapolated"]), default="continuity",
+              show_default=True, help="fixed and moving boundary particles' density: DualSPHysics' DBC continuity "
+              "equation, or extrapolated from the fluid pressure (no DBC overpressure; walls >= 2 particle layers)")
 @click.option("--nsc-bounce", type=click.Choice(["exact", "chrono"]), default="exact", show_default=True,
               help="NSC collisions: every impact rebounds with the restitution e (exact), or Chrono's rule, under "
               "which only about a fraction e of the impacts bounce (chrono, to compare with DualSPHysics)")
@@ -152,19 +155,19 @@ def gencase(case: Path, outdir: Path) -> None:
 @click.option("--no-progress", is_flag=True, help="no progress bar")
 @_user_errors
 def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
-        dp: float | None, cell_mode: str, engine: str, floating_density: str, nsc_bounce: str, device: str,
-        no_progress: bool) -> None:
+        dp: float | None, cell_mode: str, engine: str, floating_density: str, wall_density: str, nsc_bounce: str,
+        device: str, no_progress: bool) -> None:
     """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
     from sphlink.case import load_case
     from sphlink.run import Simulation
 
     c = load_case(case, dp=dp)
     out = outdir if outdir is not None else Path(f"{c.name}_out")
-    from sphlink.sph.config import FloatingDensity
+    from sphlink.sph.config import BoundaryDensity
 
     sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, engine=engine,
-                     floating_density=int(FloatingDensity[floating_density.upper()]), device=device,
-                     nsc_bounce=nsc_bounce)
+                     floating_density=int(BoundaryDensity[floating_density.upper()]),
+                     wall_density=int(BoundaryDensity[wall_density.upper()]), device=device, nsc_bounce=nsc_bounce)
     click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
                f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
     for w in sim.warnings:

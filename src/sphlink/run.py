@@ -40,6 +40,8 @@ from sphlink.io.vtk import write_particles_vtu, write_pvd
 from sphlink.motion import CaseMotion
 from sphlink.multibody.interface import quat_to_euler_xyz
 from sphlink.multibody.system import MultibodySystem
+from sphlink.sph.boundary import MIN_EXTRAPOLATED_LAYERS, wall_layers
+from sphlink.sph.config import BoundaryDensity
 from sphlink.sph.constants import DOMAIN_MARGIN_H
 from sphlink.sph.eos import compute_pressure
 
@@ -62,6 +64,22 @@ def _domain(case: Case, p: ParticleSet) -> tuple[tuple[float, ...], tuple[float,
             raise CaseError(f"<simulationdomain> gives an empty domain on {n}: [{dmin[a]:g}, {dmax[a]:g}]",
                             file=case.path)
     return tuple(dmin), tuple(dmax)
+
+
+def thin_wall_warnings(case: Case, particles: ParticleSet, dp: float) -> list[str]:
+    """One warning per mkbound whose wetted walls are thinner than ``MIN_EXTRAPOLATED_LAYERS`` particle layers
+    (with the extrapolated wall density the fluid gets through them; sphlink.sph.boundary)."""
+    layers = wall_layers(particles.pos, particles.ptype, dp)
+    thin = (layers >= 0) & (layers < MIN_EXTRAPOLATED_LAYERS)
+    out = []
+    for mk in np.unique(particles.mk[thin]):
+        sel = thin & (particles.mk == mk)
+        blk = particles.block(int(mk))
+        out.append(f"{case.path}: mkbound {blk.mktype if blk else int(mk)}: {int(sel.sum())} wetted wall particles "
+                   f"have fewer than {MIN_EXTRAPOLATED_LAYERS} particle layers behind them (e.g. at "
+                   f"{np.round(particles.pos[np.argmax(sel)], 6).tolist()}): with the extrapolated wall density "
+                   "the fluid can get through; draw the walls thicker or use the continuity (DBC) density")
+    return out
 
 
 def sph_config(case: Case, particles: ParticleSet, **overrides: Any):
@@ -202,6 +220,8 @@ class Simulation:
                             file=self.case.path)
         self.config = sph_config(self.case, self.particles, **overrides)
         p = self.particles
+        if self.config.wall_density == BoundaryDensity.EXTRAPOLATED:
+            self.warnings.extend(thin_wall_warnings(self.case, p, self.config.dp))
         self.state = ParticleState(pos=np.array(p.pos, dtype=np.float64), vel=np.array(p.vel, dtype=np.float32),
                                    rho=np.array(p.rho, dtype=np.float32), ptype=np.array(p.ptype, dtype=np.uint8),
                                    mk=np.array(p.mk, dtype=np.int32), idp=np.array(p.idp, dtype=np.uint32),

@@ -7,7 +7,8 @@
   ``examples/waves2d/CaseWavesPiston2D_Def.xml`` (2-D piston flume, depth 0.25 m, dp 0.015 m, H = 0.04 m,
   T = 1.4 s, 1:10 beach from x = 4 m), written to a temporary folder, for the second-order and AWAS checks.
 
-Every run uses one thread; ``python tests/waves/flume.py piston 2 off on`` writes ``/tmp/flume_results_<arg>.json``.
+Every run uses one thread; ``python tests/waves/flume.py piston 2 off on`` writes ``/tmp/flume_results_<arg>.json``
+(``piston_dbc``: the first-order flume with DualSPHysics' DBC walls instead of the extrapolated wall density).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from sphlink.case import load_case
 from sphlink.measure import interpolate
 from sphlink.run import Simulation
 from sphlink.waves import theory
@@ -43,21 +45,26 @@ P_DEPTH, P_HEIGHT, P_PERIOD, P_RAMP_T, P_WALL_X = 0.66, 0.13, 2.0, 1.0, 10.5
 P_GAUGES = (1.5, 2.5, 3.5)  # >= 1.5 depth from the piston: the evanescent modes are below 1e-3 there
 
 
-def piston_flume_run(tmax: float = 9.8, path: Path = PISTON_EXAMPLE) -> dict:
+def piston_flume_run(tmax: float = 9.8, path: Path = PISTON_EXAMPLE, dp: float | None = None, threads: int = 1,
+                     **overrides) -> dict:
     """First-order flume (``CasePistonFlume_Def.xml``): zero-crossing heights at :data:`P_GAUGES` (and, for the
     diagnostics, at gauges every 0.25 m from 1 to 6 m plus the horizontal velocity at mid-depth under them) in
     the window from the end of the ramp plus the group travel time, T·ramp + x/cg, to the return of the wall
-    reflection, (2·x_wall − x)/cg."""
+    reflection, (2·x_wall − x)/cg. ``dp`` overrides the case's particle spacing [m]; ``overrides`` are
+    :class:`~sphlink.sph.config.SphConfig` fields."""
     wall0 = time.time()
-    sim = Simulation(path, None, threads=1)
+    sim = Simulation(load_case(path, dp=dp), None, threads=threads, **overrides)
     xs = np.round(np.arange(1.0, 6.01, 0.25), 6)
     c = sim.particles.constants
     zprobe = 0.5 * P_DEPTH
     probes = np.array([[x, 0.0, zprobe] for x in xs])
     vel: list[np.ndarray] = []
+    behind = [0]
 
     def on_sample(_t: float, st) -> None:
         fl = st.ptype == 3
+        # fluid that got through the paddle (behind its back face): must stay 0
+        behind[0] = max(behind[0], int(np.count_nonzero(st.pos[fl, 0] < st.pos[st.ptype == 1, 0].min())))
         r = interpolate(probes, st.pos[fl], st.vel[fl].astype(float), st.rho[fl].astype(float),
                         st.mass[fl].astype(float), c.h, c.dim)
         vel.append(r["vel"][:, 0])
@@ -93,7 +100,7 @@ def piston_flume_run(tmax: float = 9.8, path: Path = PISTON_EXAMPLE) -> dict:
             "separated": {"window": [float(t[sel][0]), float(t[sel][-1])], "incident_h": 2 * abs(inc),
                           "reflected_h": 2 * abs(ref)},
             "error_pct": {x: 100 * (r["mean_height"] / P_HEIGHT - 1) for x, r in heights.items()},
-            "steps": sim.solver.nstep, "wall_s": time.time() - wall0}
+            "fluid_behind_paddle": behind[0], "steps": sim.solver.nstep, "wall_s": time.time() - wall0}
 
 
 def _variant(text: str, folder: Path, name: str, **subs: str) -> Path:
@@ -220,8 +227,8 @@ def wall_run(awas: bool, tmax: float = 11.5) -> dict:
 if __name__ == "__main__":
     out = {}
     for arg in sys.argv[1:] or ["piston", "1", "2", "off", "on"]:
-        if arg == "piston":
-            r = piston_flume_run()
+        if arg in ("piston", "piston_dbc"):  # the slow test's run (extrapolated wall density), DualSPHysics' DBC
+            r = piston_flume_run(**({} if arg == "piston_dbc" else {"wall_density": 2}))
         else:
             r = flume_run(int(arg)) if arg in ("1", "2") else wall_run(arg == "on")
         out[arg] = r

@@ -5,7 +5,10 @@ References (tolerances are the issue's acceptance criteria):
 
 * first order: the bundled ``examples/waves2d/CasePistonFlume_Def.xml`` (DualSPHysics' 09_WavesPiston flume at
   its own depth 0.66 m, period 2 s and resolution dp = 0.02 m, truncated by a wall at x = 10.5 m), H = 0.13 m
-  (H/L = 0.029, H/dp = 6.5).  The theoretical height is the ``waveheight`` H itself: the piston is given the
+  (H/L = 0.029, H/dp = 6.5), with the extrapolated wall density (``wall_density``, sphlink.sph.boundary): with
+  DualSPHysics' DBC the bottom's density ratchets up in front of the paddle, lifts the water off it there and
+  the waves come out 3-5 % low at this resolution (measured -2.7/-4.2/-5.3 % at the three gauges).
+  The theoretical height is the ``waveheight`` H itself: the piston is given the
   stroke S = H/m₁ of Biesel's first-order transfer function (m₁ = 0.905 at kd = 0.917), so linear wavemaker
   theory predicts H at every gauge beyond the evanescent near field.  Tolerance 5 %, on the mean zero-crossing
   height at x = 1.5, 2.5 and 3.5 m (>= 1.5 depth from the piston) after the ramp (t > T + x/cg) and before the
@@ -24,6 +27,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from sphlink.sph.config import BoundaryDensity
+
 from . import flume
 
 pytestmark = pytest.mark.slow
@@ -31,7 +36,7 @@ pytestmark = pytest.mark.slow
 
 @pytest.fixture(scope="module")
 def piston():
-    return flume.piston_flume_run()
+    return flume.piston_flume_run(wall_density=int(BoundaryDensity.EXTRAPOLATED))
 
 
 @pytest.fixture(scope="module")
@@ -46,6 +51,7 @@ def order2():
 
 def test_first_order_height_within_5_percent(piston):
     """Zero-crossing wave heights after the ramp, before the wall reflection returns: within 5 % of H."""
+    assert piston["fluid_behind_paddle"] == 0  # the two-layer-or-more walls keep the fluid in
     for x, r in piston["heights"].items():
         assert len(r["heights"]) >= 2, (x, r)
         assert r["mean_height"] == pytest.approx(flume.P_HEIGHT, rel=0.05), (x, r)

@@ -79,11 +79,16 @@ def floating_mode(with_floating: bool, rigid_algorithm: int) -> int:
     return 1 if int(rigid_algorithm) == 1 else 2
 
 
-class FloatingDensity(IntEnum):
-    """How floating particles get their density (sphlink option; DualSPHysics has only ``CONTINUITY``)."""
+class BoundaryDensity(IntEnum):
+    """How boundary (wall, moving or floating) particles get their density (sphlink option; DualSPHysics' DBC
+    has only ``CONTINUITY``)."""
 
-    CONTINUITY = 1  #: DBC: continuity equation, clamped at rho0 (DualSPHysics; floats ~dp/2 too high)
+    CONTINUITY = 1  #: DBC: continuity equation, clamped at rho0 (DualSPHysics; ratchets up, see boundary.py)
     EXTRAPOLATED = 2  #: pressure extrapolated from the fluid (Adami et al. 2012), see sphlink.sph.boundary
+
+
+#: The floating particles' density option uses the same two methods.
+FloatingDensity = BoundaryDensity
 
 
 #: Accepted spellings of ``cell_mode`` (DualSPHysics ``-cellmode:``) and their canonical name.
@@ -151,6 +156,11 @@ class SphConfig:
         boundary: :class:`BoundaryMethod`; only DBC (1) is supported.
         floating_density: :class:`FloatingDensity`; the default extrapolates the fluid pressure onto the floating
             particles (correct buoyancy), ``CONTINUITY`` reproduces DualSPHysics.
+        wall_density: :class:`BoundaryDensity` of the fixed and moving boundary particles: ``CONTINUITY``
+            (default) is DualSPHysics' DBC; ``EXTRAPOLATED`` sets it from the fluid pressure as for floating
+            particles (Adami's generalised wall condition, sphlink.sph.boundary): no density ratcheting up next
+            to a wavemaker, no DBC gap. It needs walls at least two particle layers thick (one-layer DualSPHysics
+            walls let the fluid through; ``Simulation`` warns about them).
         rigid_algorithm: DualSPHysics' ``RigidAlgorithm``: 1 (default) lets SPH compute the forces between
             floating particles and boundary or other floating particles (collisions by SPH); 0, 2 and 3
             ("FtMode Ext") skip those pairs for floating targets: floating bodies feel only the fluid, and
@@ -192,6 +202,7 @@ class SphConfig:
     cell_mode: str = "full"
     boundary: int = BoundaryMethod.DBC
     floating_density: int = FloatingDensity.EXTRAPOLATED
+    wall_density: int = BoundaryDensity.CONTINUITY
     rigid_algorithm: int = 1
     periodic: tuple[bool, bool, bool] = (False, False, False)
 
@@ -220,6 +231,7 @@ class SphConfig:
             raise ValueError("boundary (Boundary)=2: mDBC is not supported; only 1 (DBC) is")
         _check_enum("boundary (Boundary)", self.boundary, BoundaryMethod)
         _check_enum("floating_density", self.floating_density, FloatingDensity)
+        _check_enum("wall_density", self.wall_density, BoundaryDensity)
         if self.rigid_algorithm not in (0, 1, 2, 3):
             raise ValueError(f"rigid_algorithm (RigidAlgorithm)={self.rigid_algorithm!r} is not valid; allowed "
                              "values: 0, 1, 2, 3")

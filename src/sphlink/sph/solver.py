@@ -46,9 +46,10 @@ from numba import prange
 
 from sphlink.errors import SimulationError
 from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
-from sphlink.sph.boundary import extrapolate_floating_density
+from sphlink.sph.boundary import extrapolate_boundary_density, kind_mask
 from sphlink.sph.cells import CellList, permute_1d, permute_2d
 from sphlink.sph.config import (
+    BoundaryDensity,
     FloatingDensity,
     ParticleKind,
     ShiftingMode,
@@ -386,8 +387,14 @@ class Solver(StepBookkeeping):
             # inertia live in the multibody engine). DualSPHysics uses masspart here, so a light body's particles
             # look to the fluid like half-volume particles and its DBC density has to grow to keep the fluid out.
             st.mass[st.ptype == ParticleKind.FLOATING] = np.float32(cfg.massfluid)
-        #: rigid-body acceleration of each particle [m/s^2], written by the floating hook (0 for other particles);
-        #: the extrapolated floating density uses it (sphlink.sph.boundary).
+        self.extrapolate_walls = cfg.wall_density == BoundaryDensity.EXTRAPOLATED
+        #: particle kinds whose density is extrapolated from the fluid before each interaction, and their index
+        #: range (fixed/moving in [0, nb), floating in [nb, n)).
+        self._extrapolated = kind_mask(*([ParticleKind.FIXED, ParticleKind.MOVING] if self.extrapolate_walls else []),
+                                       *([ParticleKind.FLOATING] if self.extrapolate_floating else []))
+        #: acceleration of each particle [m/s^2]: rigid-body acceleration written by the floating hook, the change
+        #: of the imposed velocity over the step for moving boundaries with extrapolated wall density, else 0;
+        #: the extrapolated densities use it (sphlink.sph.boundary).
         self.wall_ace = np.zeros((n, 3), np.float32)
         verlet = cfg.step_algorithm == StepAlgorithm.VERLET
         if verlet:
@@ -477,7 +484,7 @@ class Solver(StepBookkeeping):
         self._check_bound_density("Verlet update")
         self.timers["integration"] += _time.perf_counter() - t0
         self._run_floating(dt, "verlet")
-        self._apply_motion(transforms, dt)
+        self._apply_motion(transforms, dt, st.vel)
         self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
         return dt, dt
 
@@ -522,7 +529,7 @@ class Solver(StepBookkeeping):
         self.timers["integration"] += _time.perf_counter() - t0
         self._run_floating(dt, "corrector")
         self.dt_pre = min(dt_p, dt_c)
-        self._apply_motion(transforms, dt)
+        self._apply_motion(transforms, dt, self._vel_pre)
         self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
         return dt, self.dt_pre
 
@@ -543,9 +550,11 @@ class Solver(StepBookkeeping):
             if self._tau_t.shape[1] != n:
                 self._tau_t = np.zeros((6, n), np.float32)
             self._tau_t[...] = st.tau.T
-        if self.extrapolate_floating:
+        if self._extrapolated:
             g = self._cells.grid
-            extrapolate_floating_density(self.nb, n, st.pos, st.rho, st.ptype, self.wall_ace, self._cells.cell[:n],
+            extrapolate_boundary_density(0 if self.extrapolate_walls else self.nb,
+                                         n if self.extrapolate_floating else self.nb, self._extrapolated,
+                                         st.pos, st.rho, st.ptype, self.wall_ace, self._cells.cell[:n],
                                          self._cells.begin_f, g.shape[0], g.shape[1], g.shape[2], g.search_range,
                                          int(cfg.kernel), self.constants.kernel, np.asarray(self.constants.gravity),
                                          float(cfg.rhop0), float(cfg.b), float(cfg.gamma))
@@ -633,8 +642,10 @@ class Solver(StepBookkeeping):
                                   f"{int(st.idp[k])} left the domain [{self.domain_min.tolist()}, "
                                   f"{self.domain_max.tolist()}) after the {where}: position {st.pos[k].tolist()}")
 
-    def _apply_motion(self, transforms: list | None, dt: float) -> None:
-        """Move moving boundaries by the step's matrices; velocity = displacement/dt (sph.md 1.15)."""
+    def _apply_motion(self, transforms: list | None, dt: float, vel_before: np.ndarray) -> None:
+        """Move moving boundaries by the step's matrices; velocity = displacement/dt (sph.md 1.15).
+        ``vel_before``: the boundary velocities of the previous step (the Symplectic corrector zeroes
+        ``state.vel`` of boundaries), for the acceleration of an extrapolated moving density."""
         if not transforms:
             return
         t0 = _time.perf_counter()
@@ -660,7 +671,10 @@ class Solver(StepBookkeeping):
                                       f"{float(np.abs(disp).max()):g} m in one step, more than 0.9 cell "
                                       f"({self.constants.move_limit:g} m)")
             st.pos[:nb][sel] = new
-            st.vel[:nb][sel] = (disp / dt).astype(np.float32)
+            vel = (disp / dt).astype(np.float32)
+            if self.extrapolate_walls:
+                self.wall_ace[:nb][sel] = (vel - vel_before[:nb][sel]) / np.float32(dt)
+            st.vel[:nb][sel] = vel
             moved |= sel
         self._check_inside(np.concatenate([moved, np.zeros(st.n - nb, bool)]), "motion update", "moving")
         self.timers["other"] += _time.perf_counter() - t0
@@ -704,7 +718,7 @@ class Solver(StepBookkeeping):
         for name in names_1d:
             arr = getattr(st, name)
             setattr(st, name, self._permuted(arr, perm, m))
-        if self.with_floating:
+        if self.with_floating or (self.extrapolate_walls and self.has_moving):
             self.wall_ace = self._permuted(self.wall_ace, perm, m)
         if symplectic_pre:
             for name in ("_pos_pre", "_vel_pre", "_rho_pre"):

@@ -18,7 +18,14 @@ from numba import config
 
 from sphlink.run import Simulation
 from sphlink.sph import ParticleKind, make_state
-from sphlink.sph.config import DensityDiffusion, FloatingDensity, ShiftingMode, StepAlgorithm, ViscosityKind
+from sphlink.sph.config import (
+    BoundaryDensity,
+    DensityDiffusion,
+    FloatingDensity,
+    ShiftingMode,
+    StepAlgorithm,
+    ViscosityKind,
+)
 from sphlink.sph.gpu import GpuSolver
 from sphlink.sph.solver import Solver
 from tests.sph.tanks import tank_config, tank_state
@@ -134,3 +141,17 @@ def test_dam_break_3d_verlet():
     cpu, gpu = _simulations(ROOT / "examples/dambreak3d/CaseDambreak3D_Def.xml", 0.08, 2)
     _compare(cpu.solver.state, gpu.solver.state, "3-D dam break")
     assert gpu.solver.timers["interaction"] > 0 and gpu.solver.device_bytes() > 0
+
+
+@pytest.mark.parametrize("algorithm", [StepAlgorithm.SYMPLECTIC, StepAlgorithm.VERLET], ids=lambda a: a.name)
+def test_piston_with_extrapolated_wall_density(algorithm):
+    """Moving boundaries: the motion update, the imposed acceleration ``wall_ace`` (from the previous step's
+    velocity, which the Symplectic corrector zeroes in ``state.vel``) and the extrapolated moving density."""
+    cpu, gpu = _simulations(ROOT / "examples/waves2d/CaseWavesPiston2D_Def.xml", 0.03, 3,
+                            wall_density=int(BoundaryDensity.EXTRAPOLATED), step_algorithm=int(algorithm))
+    what = f"piston ({algorithm.name})"
+    _compare(cpu.solver.state, gpu.solver.state, what)
+    moving = cpu.solver.state.ptype == ParticleKind.MOVING
+    ace_c, ace_g = cpu.solver.wall_ace, gpu.solver.wall_ace
+    np.testing.assert_allclose(ace_g, ace_c, rtol=0, atol=1e-4 * np.abs(ace_c).max(), err_msg=f"{what}: wall_ace")
+    assert np.abs(ace_c[moving, 0]).min() > 0 and not np.any(ace_c[~moving])

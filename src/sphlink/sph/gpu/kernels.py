@@ -10,7 +10,7 @@ numba-cuda compiles for the device (``@njit`` functions called from a CUDA kerne
   (:mod:`sphlink.sph.integrators`); pressure: ``tait_pressure``; SPS stress: ``sps_tau``;
 - cells: ``cell_of`` (:mod:`sphlink.sph.cells`); floating bodies: ``add_particle_wrench``, ``place_particle``
   and ``rigid_acceleration`` (:mod:`sphlink.sph.floating`), and the extrapolated floating density
-  ``extrapolate_floating_at`` (:mod:`sphlink.sph.boundary`).
+  ``extrapolate_density_at`` (:mod:`sphlink.sph.boundary`).
 
 What is device-specific is only the parallel plumbing: the counting sort by cell (histogram with atomics,
 chunked prefix sum, scatter with atomics, then an insertion sort of each cell's slice by the old index, so the
@@ -59,7 +59,7 @@ tait_pressure = _device(_eos.tait_pressure)
 add_particle_wrench = _device(_floating.add_particle_wrench)
 place_particle = _device(_floating.place_particle)
 rigid_acceleration = _device(_floating.rigid_acceleration)
-extrapolate_floating_at = _device(_boundary.extrapolate_floating_at)
+extrapolate_density_at = _device(_boundary.extrapolate_density_at)
 verlet_bound_at = _device(_integrators.verlet_bound_at)
 verlet_fluid_at = _device(_integrators.verlet_fluid_at)
 predictor_bound_at = _device(_integrators.predictor_bound_at)
@@ -300,14 +300,14 @@ def k_prepare(pos, vel, rho, n, rhop0, b, gamma, x, y, z, vx, vy, vz, press):
 
 
 @cuda.jit
-def k_extrapolate_floating(nb, n, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
-                           gravity, rhop0, b, gamma):
-    """Density of the floating particles in ``[nb, n)`` from Adami's extrapolated pressure
-    (``boundary.extrapolate_floating_density``); the other particles are left alone."""
-    i = cuda.grid(1) + nb
-    if i < n and ptype[i] == _FLOATING:
-        extrapolate_floating_at(i, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
-                                gravity[0], gravity[1], gravity[2], rhop0, b, gamma)
+def k_extrapolate_density(lo, hi, mask, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
+                          gravity, rhop0, b, gamma):
+    """Density of the particles in ``[lo, hi)`` whose kind is in ``mask`` from Adami's extrapolated pressure
+    (``boundary.extrapolate_boundary_density``); the other particles are left alone."""
+    i = cuda.grid(1) + lo
+    if i < hi and (mask >> ptype[i]) & 1:
+        extrapolate_density_at(i, pos, rho, ptype, wall_ace, cell, begin_f, ncx, ncy, ncz, srange, kind, kc,
+                               gravity[0], gravity[1], gravity[2], rhop0, b, gamma)
 
 
 _INTERACTION_KERNELS: dict[tuple[int, ...], object] = {}
@@ -419,8 +419,10 @@ def k_check_density(nb, n, rho, ptype, rho_max, flags):
 
 # ------------------------------------------------------------------------------------------ motion, floating
 @cuda.jit
-def k_motion(nb, pos, vel, ptype, mk, mat_of_mk, mats, dt, keep_y, move_limit, dom_min, dom_max, flags):
-    """Move moving boundary particles by the 4x4 matrix ``mats[mat_of_mk[mk]]``; velocity = displacement/dt."""
+def k_motion(nb, pos, vel, ptype, mk, mat_of_mk, mats, dt, keep_y, move_limit, dom_min, dom_max, flags, with_ace,
+             vel_before, wall_ace):
+    """Move moving boundary particles by the 4x4 matrix ``mats[mat_of_mk[mk]]``; velocity = displacement/dt;
+    with ``with_ace`` the change from ``vel_before`` over dt goes to ``wall_ace`` (as ``Solver._apply_motion``)."""
     i = cuda.grid(1)
     if i < nb and ptype[i] == _MOVING:
         m = mk[i]
@@ -445,9 +447,16 @@ def k_motion(nb, pos, vel, ptype, mk, mat_of_mk, mats, dt, keep_y, move_limit, d
         pos[i, 0] = nx
         pos[i, 1] = ny
         pos[i, 2] = nz
-        vel[i, 0] = dx / dt
-        vel[i, 1] = dy / dt
-        vel[i, 2] = dz / dt
+        ux = dx / dt
+        uy = dy / dt
+        uz = dz / dt
+        if with_ace:
+            wall_ace[i, 0] = (ux - vel_before[i, 0]) / dt
+            wall_ace[i, 1] = (uy - vel_before[i, 1]) / dt
+            wall_ace[i, 2] = (uz - vel_before[i, 2]) / dt
+        vel[i, 0] = ux
+        vel[i, 1] = uy
+        vel[i, 2] = uz
         if not _inside(pos, i, dom_min, dom_max):
             flags[FLAG_MOVING_OUT] = 1
 

@@ -19,7 +19,9 @@ on the device, the body dynamics on the host. With ``floating_density = EXTRAPOL
 floating particles get the SPH mass ``massfluid`` and, before every interaction, the density of the pressure
 extrapolated from the fluid (:mod:`sphlink.sph.boundary`), which uses each particle's rigid-body acceleration:
 a device array permuted with the particles and written by the placement kernel from the coupling's
-``body_acc`` and ``body_alpha`` (zero without them).
+``body_acc`` and ``body_alpha`` (zero without them). With ``wall_density = EXTRAPOLATED`` the fixed and moving
+boundary particles get the same extrapolated density; the motion kernel writes the moving ones' imposed
+acceleration into that array.
 """
 
 from __future__ import annotations
@@ -32,8 +34,10 @@ from typing import Any
 import numpy as np
 
 from sphlink.errors import SimulationError
+from sphlink.sph.boundary import kind_mask
 from sphlink.sph.cells import CellGrid, make_grid
 from sphlink.sph.config import (
+    BoundaryDensity,
     FloatingDensity,
     ParticleKind,
     ShiftingMode,
@@ -139,6 +143,9 @@ class GpuSolver(StepBookkeeping):
         self.has_moving = bool(np.any(st.ptype == ParticleKind.MOVING))
         self.extrapolate_floating = (self.with_floating
                                      and self.config.floating_density == FloatingDensity.EXTRAPOLATED)
+        self.extrapolate_walls = self.config.wall_density == BoundaryDensity.EXTRAPOLATED
+        self._extrapolated = kind_mask(*([ParticleKind.FIXED, ParticleKind.MOVING] if self.extrapolate_walls else []),
+                                       *([ParticleKind.FLOATING] if self.extrapolate_floating else []))
         host = {
             "pos": np.ascontiguousarray(st.pos[order], np.float64),
             "vel": np.ascontiguousarray(st.vel[order], np.float32),
@@ -194,9 +201,12 @@ class GpuSolver(StepBookkeeping):
         if not self.verlet:
             self._pre = {"pos": dev((n, 3), f64), "vel": dev((n, 3), f32), "rho": dev(n, f32)}
             self._pre_spare = {k: cuda.device_array_like(v) for k, v in self._pre.items()}
-        #: Per-particle arrays outside ParticleState, permuted with the particles: the rigid-body acceleration
-        #: ``wall_ace`` (n,3) float32 [m/s^2] of each particle (floating bodies only; see Solver.wall_ace).
-        self._aux: dict[str, Any] = {"wall_ace": zeros((n, 3), f32)} if self.with_floating else {}
+        #: Per-particle arrays outside ParticleState, permuted with the particles: the acceleration
+        #: ``wall_ace`` (n,3) float32 [m/s^2] of each particle (floating bodies, and moving boundaries with
+        #: extrapolated wall density; see Solver.wall_ace).
+        with_ace = self.with_floating or self.extrapolate_walls
+        self._aux: dict[str, Any] = {"wall_ace": zeros((n, 3), f32)} if with_ace else {}
+        self._no_ace = zeros((1, 3), f32)  # k_motion's wall_ace when it writes none
         self._aux_spare = {k: cuda.device_array_like(v) for k, v in self._aux.items()}
         self._flags = zeros(K.NFLAGS, np.int32)
         self._gravity = cuda.to_device(np.asarray(self.constants.gravity, f64))
@@ -270,8 +280,9 @@ class GpuSolver(StepBookkeeping):
 
     @property
     def wall_ace(self) -> np.ndarray:
-        """Rigid-body acceleration of each particle, (n,3) float32 [m/s^2], copied to the host (zeros for
-        non-floating particles; see ``Solver.wall_ace``)."""
+        """Acceleration of each particle, (n,3) float32 [m/s^2], copied to the host (rigid-body acceleration of
+        floating particles, imposed acceleration of moving ones with extrapolated wall density, else zeros; see
+        ``Solver.wall_ace``)."""
         if "wall_ace" not in self._aux:
             return np.zeros((self.n, 3), np.float32)
         return self._aux["wall_ace"][:self.n].copy_to_host()
@@ -316,7 +327,7 @@ class GpuSolver(StepBookkeeping):
         self._check_density("Verlet update")
         self._sync("integration", t0)
         self._run_floating(dt, "verlet")
-        self._apply_motion(transforms, dt)
+        self._apply_motion(transforms, dt, d["vel"])
         self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
         return dt, dt
 
@@ -356,7 +367,7 @@ class GpuSolver(StepBookkeeping):
         self._sync("integration", t0)
         self._run_floating(dt, "corrector")
         self.dt_pre = min(dt_p, dt_c)
-        self._apply_motion(transforms, dt)
+        self._apply_motion(transforms, dt, pre["vel"])
         self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
         return dt, self.dt_pre
 
@@ -375,12 +386,14 @@ class GpuSolver(StepBookkeeping):
         g = self._grid
         if self.sps:
             self._launch(K.k_transpose_tau, n, d["tau"], n, self._tau_t)
-        if self.extrapolate_floating:
-            self._launch(K.k_extrapolate_floating, n - self.nb, self.nb, n, d["pos"], d["rho"], d["ptype"],
-                         self._aux["wall_ace"], self._cell, self._begin_f, g.shape[0], g.shape[1], g.shape[2],
-                         g.search_range, int(cfg.kernel), c.kernel, self._gravity, float(cfg.rhop0), float(cfg.b),
-                         float(cfg.gamma))
-            self._version += 1  # the floating densities changed: a cached ``state`` is stale
+        if self._extrapolated:
+            lo = 0 if self.extrapolate_walls else self.nb
+            hi = n if self.extrapolate_floating else self.nb
+            self._launch(K.k_extrapolate_density, hi - lo, lo, hi, self._extrapolated, d["pos"], d["rho"],
+                         d["ptype"], self._aux["wall_ace"], self._cell, self._begin_f, g.shape[0], g.shape[1],
+                         g.shape[2], g.search_range, int(cfg.kernel), c.kernel, self._gravity, float(cfg.rhop0),
+                         float(cfg.b), float(cfg.gamma))
+            self._version += 1  # the boundary densities changed: a cached ``state`` is stale
         self._launch(K.k_prepare, n, d["pos"], d["vel"], d["rho"], n, float(cfg.rhop0), float(cfg.b), self._gamma,
                      self._x, self._y, self._z, self._vx, self._vy, self._vz, self._press)
         coefs = c.ddt_series if c.ddt_series is not None else tuple(np.float32(0.0) for _ in range(6))
@@ -473,8 +486,9 @@ class GpuSolver(StepBookkeeping):
         self._check_flags(f"the floating update ({stage})")
         self._sync("other", t0)
 
-    def _apply_motion(self, transforms: list | None, dt: float) -> None:
-        """Move moving boundaries by the step's matrices on the device (sph.md 1.15)."""
+    def _apply_motion(self, transforms: list | None, dt: float, vel_before) -> None:
+        """Move moving boundaries by the step's matrices on the device (sph.md 1.15); ``vel_before``: the
+        boundary velocities of the previous step (as ``Solver._apply_motion``)."""
         if not transforms:
             return
         t0 = _time.perf_counter()
@@ -490,7 +504,8 @@ class GpuSolver(StepBookkeeping):
         cuda = self.cuda
         self._launch(K.k_motion, self.nb, self.nb, self.d["pos"], self.d["vel"], self.d["ptype"], self.d["mk"],
                      cuda.to_device(table), cuda.to_device(mats), dt, self.config.dim == 2,
-                     self.constants.move_limit, self._dom_min, self._dom_max, self._flags)
+                     self.constants.move_limit, self._dom_min, self._dom_max, self._flags, self.extrapolate_walls,
+                     vel_before, self._aux["wall_ace"] if self.extrapolate_walls else self._no_ace)
         self._check_flags("the motion update")
         self._sync("other", t0)
 

@@ -1,4 +1,4 @@
-"""Slow SPH validation of the wavemaker (``pytest -m slow``; one thread: the first-order flume about 20 min, the
+"""Slow SPH validation of the wavemaker (``pytest -m slow``; one thread: the first-order flume about 25 min, the
 other runs about 5 min each).
 
 References (tolerances are the issue's acceptance criteria):

@@ -124,7 +124,8 @@ def wall_layers(pos: np.ndarray, ptype: np.ndarray, dp: float, max_layers: int =
     near = tb.sparse_distance_matrix(cKDTree(pos[fluid]), 1.5 * dp, output_type="coo_matrix")
     count = np.bincount(near.row, minlength=bound.size)
     wet = count > 0
-    mean_f = np.stack([np.bincount(near.row, pos[fluid][near.col, c], minlength=bound.size) for c in range(3)],
+    xf = pos[fluid][near.col]
+    mean_f = np.stack([np.bincount(near.row, xf[:, c], minlength=bound.size) for c in range(3)],
                       axis=1)[wet] / count[wet, None]
     xb = pos[bound][wet]
     normal = xb - mean_f
@@ -145,6 +146,14 @@ def kind_mask(*kinds: int) -> int:
     for k in kinds:
         mask |= 1 << int(k)
     return mask
+
+
+def extrapolated_particles(nb: int, n: int, walls: bool, floating: bool) -> tuple[int, int, int]:
+    """``(lo, hi, mask)`` for :func:`extrapolate_boundary_density` (and the GPU kernel): fixed and moving
+    particles (in ``[0, nb)``) when ``walls``, floating ones (in ``[nb, n)``) when ``floating``; mask 0: none."""
+    mask = kind_mask(*([ParticleKind.FIXED, ParticleKind.MOVING] if walls else []),
+                     *([ParticleKind.FLOATING] if floating else []))
+    return (0 if walls else nb), (n if floating else nb), mask
 
 
 @njit(parallel=True, cache=True, fastmath=FASTMATH)

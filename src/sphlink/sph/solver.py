@@ -46,7 +46,7 @@ from numba import prange
 
 from sphlink.errors import SimulationError
 from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
-from sphlink.sph.boundary import extrapolate_boundary_density, kind_mask
+from sphlink.sph.boundary import extrapolate_boundary_density, extrapolated_particles
 from sphlink.sph.cells import CellList, permute_1d, permute_2d
 from sphlink.sph.config import (
     BoundaryDensity,
@@ -388,10 +388,6 @@ class Solver(StepBookkeeping):
             # look to the fluid like half-volume particles and its DBC density has to grow to keep the fluid out.
             st.mass[st.ptype == ParticleKind.FLOATING] = np.float32(cfg.massfluid)
         self.extrapolate_walls = cfg.wall_density == BoundaryDensity.EXTRAPOLATED
-        #: particle kinds whose density is extrapolated from the fluid before each interaction, and their index
-        #: range (fixed/moving in [0, nb), floating in [nb, n)).
-        self._extrapolated = kind_mask(*([ParticleKind.FIXED, ParticleKind.MOVING] if self.extrapolate_walls else []),
-                                       *([ParticleKind.FLOATING] if self.extrapolate_floating else []))
         #: acceleration of each particle [m/s^2]: rigid-body acceleration written by the floating hook, the change
         #: of the imposed velocity over the step for moving boundaries with extrapolated wall density, else 0;
         #: the extrapolated densities use it (sphlink.sph.boundary).
@@ -550,11 +546,10 @@ class Solver(StepBookkeeping):
             if self._tau_t.shape[1] != n:
                 self._tau_t = np.zeros((6, n), np.float32)
             self._tau_t[...] = st.tau.T
-        if self._extrapolated:
+        lo, hi, mask = extrapolated_particles(self.nb, n, self.extrapolate_walls, self.extrapolate_floating)
+        if mask:
             g = self._cells.grid
-            extrapolate_boundary_density(0 if self.extrapolate_walls else self.nb,
-                                         n if self.extrapolate_floating else self.nb, self._extrapolated,
-                                         st.pos, st.rho, st.ptype, self.wall_ace, self._cells.cell[:n],
+            extrapolate_boundary_density(lo, hi, mask, st.pos, st.rho, st.ptype, self.wall_ace, self._cells.cell[:n],
                                          self._cells.begin_f, g.shape[0], g.shape[1], g.shape[2], g.search_range,
                                          int(cfg.kernel), self.constants.kernel, np.asarray(self.constants.gravity),
                                          float(cfg.rhop0), float(cfg.b), float(cfg.gamma))

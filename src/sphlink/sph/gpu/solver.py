@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 
 from sphlink.errors import SimulationError
-from sphlink.sph.boundary import kind_mask
+from sphlink.sph.boundary import extrapolated_particles
 from sphlink.sph.cells import CellGrid, make_grid
 from sphlink.sph.config import (
     BoundaryDensity,
@@ -144,8 +144,6 @@ class GpuSolver(StepBookkeeping):
         self.extrapolate_floating = (self.with_floating
                                      and self.config.floating_density == FloatingDensity.EXTRAPOLATED)
         self.extrapolate_walls = self.config.wall_density == BoundaryDensity.EXTRAPOLATED
-        self._extrapolated = kind_mask(*([ParticleKind.FIXED, ParticleKind.MOVING] if self.extrapolate_walls else []),
-                                       *([ParticleKind.FLOATING] if self.extrapolate_floating else []))
         host = {
             "pos": np.ascontiguousarray(st.pos[order], np.float64),
             "vel": np.ascontiguousarray(st.vel[order], np.float32),
@@ -386,10 +384,9 @@ class GpuSolver(StepBookkeeping):
         g = self._grid
         if self.sps:
             self._launch(K.k_transpose_tau, n, d["tau"], n, self._tau_t)
-        if self._extrapolated:
-            lo = 0 if self.extrapolate_walls else self.nb
-            hi = n if self.extrapolate_floating else self.nb
-            self._launch(K.k_extrapolate_density, hi - lo, lo, hi, self._extrapolated, d["pos"], d["rho"],
+        lo, hi, mask = extrapolated_particles(self.nb, n, self.extrapolate_walls, self.extrapolate_floating)
+        if mask:
+            self._launch(K.k_extrapolate_density, hi - lo, lo, hi, mask, d["pos"], d["rho"],
                          d["ptype"], self._aux["wall_ace"], self._cell, self._begin_f, g.shape[0], g.shape[1],
                          g.shape[2], g.search_range, int(cfg.kernel), c.kernel, self._gravity, float(cfg.rhop0),
                          float(cfg.b), float(cfg.gamma))

@@ -136,6 +136,50 @@ def test_spring_case_builds_collision_geometry_and_writes_contact_columns(tmp_pa
     assert rep["contact_force"].shape == (2, 3)
 
 
+THROWN = ROOT / "examples" / "collisions" / "CaseThrownBlock_Def.xml"
+
+
+@pytest.mark.parametrize("method", ["NSC", "SMC"])
+def test_thrown_block_lands_without_deep_overlap(method, tmp_path):
+    """The bundled seed collision case (a 150 kg soft-wood block thrown at 6 m/s up, 8 rad/s of spin, dt =
+    1.44e-3): it lands at ~7 m/s at t ≈ 1.35 s. Without NSC substeps the overlap would be 38 mm against a
+    thickness of 25 mm; here it stays under half the thickness for both methods, and the block bounces."""
+    from lxml import etree
+
+    from sphlink.run import Simulation
+
+    tree = etree.parse(str(THROWN))
+    tree.find(".//collision/contactmethod").set("value", "1" if method == "SMC" else "0")
+    case = tmp_path / "CaseThrownBlock_Def.xml"
+    tree.write(str(case))
+    sim = Simulation(case, outdir=None, tmax=1.6)
+    eng = sim.coupling.engine
+    deepest, substeps, vz = 0.0, 1, []
+    while sim.solver.time < sim.tmax:
+        sim.solver.step()
+        deepest = max(deepest, eng.contact_depth())
+        substeps = max(substeps, eng.substeps)
+        vz.append(eng.state().vel[0, 2])
+    r = 0.5 * 0.05
+    assert deepest < 0.5 * r
+    assert substeps > 1
+    assert min(vz) < -6.5 and vz[-1] > 0.5  # it came down fast and is on its way up again
+
+
+def test_cli_runs_the_thrown_block_with_chrono_restitution(tmp_path):
+    from click.testing import CliRunner
+
+    from sphlink.cli import cli
+
+    out = tmp_path / "out"
+    r = CliRunner().invoke(cli, ["run", str(THROWN), "-o", str(out), "--tmax", "0.05", "--threads", "1",
+                                 "--no-progress", "--restitution", "chrono"])
+    assert r.exit_code == 0, r.output
+    assert (out / "ChronoBody_forces.csv").is_file()
+    r = CliRunner().invoke(cli, ["run", str(THROWN), "-o", str(out), "--restitution", "newton"])
+    assert r.exit_code != 0 and "restitution" in r.output
+
+
 def _spring_run(name: str, tmp_path: Path) -> dict[str, np.ndarray]:
     from sphlink.run import Simulation
 
@@ -155,11 +199,25 @@ def test_spring_cases_nsc_and_smc_run_to_the_end(tmp_path):
     for res in (nsc, smc):
         for mk in (53, 54):  # never below the floor's collision surface: centre >= 0.25 + dp/2 - r
             assert res[f"mk{mk}_centerz"].min() > 0.25 + 0.025 - 0.025
-    # NOTE: the seed (DualSPHysics + Chrono) has the SMC block bouncing higher than the NSC one. Here both
-    # contact models honour e = 0.5 (NSC exactly; SMC with the pair's mass shared among its contact points), and
-    # the first rebound of these tumbling, spinning blocks is decided by which corner lands first: measured
-    # first-rebound apex box53 NSC 1.25 m / SMC 1.20 m, box54 (on the spring) NSC 1.15 m / SMC 1.26 m; with
-    # Chrono's NSC bounce rule (nsc_bounce="chrono") box53 reaches 1.46 m. No order is asserted (issue 6 notes).
+    # NOTE: the seed (DualSPHysics + Chrono) has the SMC block bouncing higher than the NSC one. One throw of
+    # these spinning blocks decides nothing (which corner lands first decides the rebound); over 105 throws of
+    # the bundled CaseThrownBlock (test below, examples/collisions/thrown_block_ensemble.py) the two methods
+    # agree with exact restitution and SMC is, if anything, lower under Chrono's rules. No order is asserted.
+
+
+@pytest.mark.slow
+def test_thrown_block_nsc_and_smc_agree_over_many_throws():
+    """The seed's collision test over 24 throws (spin 0–14 rad/s, upward speed 5–7 m/s): with every impact
+    returning e, the first-rebound apex of SMC and NSC agree on average, |mean difference| < 3 standard
+    errors. Measured over 105 throws: SMC − NSC = −0.000 ± 0.076 m (exact), −0.066 ± 0.066 m (Chrono's
+    rules), SMC higher in 53 and 44 of them."""
+    spec = importlib.util.spec_from_file_location("thrown", ROOT / "examples/collisions/thrown_block_ensemble.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)  # type: ignore[union-attr]
+    res = mod.ensemble(range(0, 15, 2), (5.0, 6.0, 7.0), rules=("exact",))
+    d = res[("SMC", "exact")] - res[("NSC", "exact")]
+    se = d.std(ddof=1) / np.sqrt(len(d))
+    assert abs(d.mean()) < 3 * se, (d.mean(), se)
 
 
 def _tank_module():

@@ -147,15 +147,16 @@ def gencase(case: Path, outdir: Path) -> None:
 @click.option("--wall-density", type=click.Choice(["continuity", "extrapolated"]), default="continuity",
               show_default=True, help="fixed and moving boundary particles' density: DualSPHysics' DBC continuity "
               "equation, or extrapolated from the fluid pressure (no DBC overpressure; walls >= 2 particle layers)")
-@click.option("--nsc-bounce", type=click.Choice(["exact", "chrono"]), default="exact", show_default=True,
-              help="NSC collisions: every impact rebounds with the restitution e (exact), or Chrono's rule, under "
-              "which only about a fraction e of the impacts bounce (chrono, to compare with DualSPHysics)")
+@click.option("--restitution", type=click.Choice(["exact", "chrono"]), default="exact", show_default=True,
+              help="collisions: every NSC and SMC impact rebounds with the restitution e (exact), or Chrono's "
+              "rules (chrono, to reproduce DualSPHysics: NSC impacts bounce lower; SMC ones higher on central "
+              "contacts for e < 0.8, lower on corners)")
 @click.option("--device", type=click.Choice(["cpu", "gpu"]), default="cpu", show_default=True,
               help="run the fluid step on the CPU (Numba) or on an NVIDIA GPU (numba-cuda: pip install sphlink[gpu])")
 @click.option("--no-progress", is_flag=True, help="no progress bar")
 @_user_errors
 def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
-        dp: float | None, cell_mode: str, engine: str, floating_density: str, wall_density: str, nsc_bounce: str,
+        dp: float | None, cell_mode: str, engine: str, floating_density: str, wall_density: str, restitution: str,
         device: str, no_progress: bool) -> None:
     """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
     from sphlink.case import load_case
@@ -167,7 +168,7 @@ def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None,
 
     sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, engine=engine,
                      floating_density=int(BoundaryDensity[floating_density.upper()]),
-                     wall_density=int(BoundaryDensity[wall_density.upper()]), device=device, nsc_bounce=nsc_bounce)
+                     wall_density=int(BoundaryDensity[wall_density.upper()]), device=device, restitution=restitution)
     click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
                f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
     for w in sim.warnings:

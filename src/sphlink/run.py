@@ -181,15 +181,15 @@ class Simulation:
         threads: Numba threads (default: all cores).
         device: ``"cpu"`` (Numba, default) or ``"gpu"`` (numba-cuda; :class:`~sphlink.errors.DeviceError` when
             no CUDA device or driver is found).
-        nsc_bounce: restitution rule of NSC body–body contacts: ``"exact"`` (default, every impact rebounds with
-            e) or ``"chrono"`` (Chrono's rule, for comparison with DualSPHysics; see
-            :data:`sphlink.multibody.contacts.NSC_BOUNCE`).
+        restitution: how body–body contacts realise the restitution e: ``"exact"`` (default, every NSC and SMC
+            impact rebounds with e) or ``"chrono"`` (Chrono's rules, to reproduce DualSPHysics: NSC's bounce
+            rule, SMC's damping and masses; see :data:`sphlink.multibody.contacts.RESTITUTION_RULES`).
         **overrides: fields of :class:`~sphlink.sph.config.SphConfig` to override (e.g. ``dt_fixed``).
     """
 
     def __init__(self, case: Case | str | Path, outdir: str | Path | None = None, *, tmax: float | None = None,
                  tout: float | None = None, threads: int | None = None, dp: float | None = None,
-                 engine: Any = None, callback: Any = None, device: str = "cpu", nsc_bounce: str = "exact",
+                 engine: Any = None, callback: Any = None, device: str = "cpu", restitution: str = "exact",
                  **overrides: Any) -> None:
         from sphlink.sph.solver import ParticleState, Solver
 
@@ -238,7 +238,7 @@ class Simulation:
                 from sphlink.case.chrono import check_chrono_against_particles
 
                 self.warnings.extend(check_chrono_against_particles(self.case, p))
-            self.system = MultibodySystem.from_case(self.case, p, nsc_bounce=nsc_bounce)
+            self.system = MultibodySystem.from_case(self.case, p, restitution=restitution)
             self.coupling = FloatingCoupling(self.system, make_engine(engine, self.system), p.pos, p.idp, p.mk,
                                              callback=callback)
         self.device = device

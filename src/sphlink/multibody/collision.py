@@ -9,8 +9,12 @@ included. MuJoCo's geom-level combination (friction = max) is never used.
 
 NSC: the pairs live in the dynamics model and MuJoCo's constraint solver handles them (elliptic friction
 cones, condim 3: sliding friction, no rolling or torsional friction, as Chrono's defaults). Their ``solref`` is
-rewritten before every step from dt (:func:`sphlink.multibody.contacts.nsc_stiffness`) and the pair's damping
-ratio ζ(e).
+rewritten before every step (:meth:`ContactModel.nsc_prepare`): natural frequency ω = π/(N·dt)
+(:func:`sphlink.multibody.contacts.nsc_omega`) and the pair's damping ratio ζ(e). An impact at closing
+speed v would then overlap the surfaces by v·N·dt/π (38 mm at 7 m/s and dt = 1.44e-3, more than the 25 mm
+thickness of a dp = 0.05 case): a pair whose impact would overlap more than :data:`NSC_MAX_OVERLAP` of the
+thickness gets a stiffer contact for that impact and the step is split into substeps that resolve it
+(at most :data:`NSC_MAX_SUBSTEPS`).
 
 SMC: contacts are off in the dynamics model (``<flag contact="disable"/>``). A second, detection-only model
 holds the same geoms on mocap bodies and the same pairs: before every (sub)step the poses of the dynamics model
@@ -31,19 +35,22 @@ import numpy as np
 from sphlink.multibody import contact_kernels
 from sphlink.multibody.contacts import (
     CHRONO_MIN_BOUNCE_SPEED,
-    ZETA_MAX,
+    NSC_STEPS_PER_CONTACT,
     ContactError,
     ContactSettings,
     Material,
+    chrono_beta,
     combine,
     damping_ratio,
     effective_moduli,
+    hertz_beta,
+    nsc_omega,
     nsc_stiffness,
 )
 from sphlink.multibody.geometry import BodyGeometry, CollisionShape
 
 __all__ = ["ContactModel", "ContactError", "cross_rows", "body_motion", "SMC_OMEGA_DT", "SMC_MAX_SUBSTEPS",
-           "CONTACT_IMPEDANCE", "IMPEDANCE_WIDTH", "FRICTION_IMPRATIO"]
+           "CONTACT_IMPEDANCE", "IMPEDANCE_WIDTH", "FRICTION_IMPRATIO", "NSC_MAX_OVERLAP", "NSC_MAX_SUBSTEPS"]
 
 #: Largest ω·Δt of an SMC contact within one substep (0.2: ~15 substeps per contact; the sphere rebound is
 #: the same as with 0.1 (+3.06 % vs +3.11 % of e²h), 0.3 lets a resting box drift).
@@ -55,6 +62,11 @@ SMC_MAX_SUBSTEPS = 2000
 CONTACT_IMPEDANCE = (0.5, 0.99)
 #: Width of the impedance ramp in units of the one-step free-fall displacement g·dt² (rewritten every step).
 IMPEDANCE_WIDTH = 20.0
+#: Deepest overlap of an NSC impact, as a fraction of the thickness r = distancedp·dp: a faster impact than
+#: NSC_MAX_OVERLAP·r·π/(N·dt) gets a stiffer contact and the step is split into substeps (nsc_prepare).
+NSC_MAX_OVERLAP = 0.5
+#: Most NSC substeps in one step.
+NSC_MAX_SUBSTEPS = 64
 #: MuJoCo ``impratio``: the friction rows' regularisation is the normal rows' divided by this, so that a
 #: resting contact (impedance ≈ 0.9) sticks as firmly as one with d = 0.99 (creep speed ∝ (1 − d)/d / impratio).
 FRICTION_IMPRATIO = 10.0
@@ -139,9 +151,12 @@ class ContactModel:
         for k, (_, _, i, j) in enumerate(self.pairs):
             self.mu[k], self.rest[k] = combine(self.materials[i], self.materials[j])
         self.zeta = np.array([damping_ratio(e) for e in self.rest])
-        self.chrono_bounce = settings.nsc_bounce == "chrono" and not self.smc
-        self._zeta_now = self.zeta.copy()  # per pair: ζ of its current contact event ("chrono" rule)
-        self._touching = np.zeros(len(self.pairs), bool)
+        self.chrono_rules = settings.restitution == "chrono"  # Chrono's restitution rules (compatibility)
+        self.chrono_bounce = self.chrono_rules and not self.smc
+        # NSC contact events (nsc_prepare): per pair, whether one is on, its ζ and its held stiffness ω (0: ω_base)
+        self._in_event = np.zeros(len(self.pairs), bool)
+        self._zeta_now = self.zeta.copy()
+        self._omega_event = np.zeros(len(self.pairs))
 
     @property
     def active(self) -> bool:
@@ -206,48 +221,107 @@ class ContactModel:
                 b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, gj)
                 self._dyn_pair_index[a, b] = self._dyn_pair_index[b, a] = k
         self.mass = np.array([b.mass if b.kind == "floating" else math.inf for b in self.bodies])
+        # reach of each body's collision geoms from its centre of mass [m] (the NSC look-ahead margin)
+        self._base_dt = -1.0  # dt of the pairs' parameters when they were last set to ω_base (nsc_prepare)
+        self._rbound = np.zeros(len(self.bodies))
+        if not self.smc:
+            for g in range(model.ngeom):
+                i = self.geom_body[g]
+                if i >= 0:
+                    arm = np.linalg.norm(model.geom_pos[g] - model.body_ipos[model.geom_bodyid[g]])
+                    self._rbound[i] = max(self._rbound[i], arm + float(model.geom_rbound[g]))
+        self._rbound_float = self._rbound[np.asarray(float_bodies, int)]
+        floating = np.isfinite(self.mass)
+        self._inv_mass = np.where(floating, 1.0 / self.mass, 0.0)
+        inertia = np.asarray(model.body_inertia, float)[self._ids]
+        self._inv_inertia = np.where(floating[:, None] & (inertia > 0), 1.0 / np.where(inertia > 0, inertia, 1.0),
+                                     0.0)  # principal moments of the MuJoCo bodies; fixed bodies: 0
         if self.smc:
             self._build_detection()
 
-    def update_nsc(self, dt: float) -> None:
-        """Pair stiffness and damping for step ``dt`` (NSC)."""
-        if self.smc or not self.pairs:
-            return
-        k, b = nsc_stiffness(dt, self._zeta_now)
-        self.model.pair_solref[:, 0] = -k
-        self.model.pair_solref[:, 1] = -b
-        self.model.pair_solimp[:, 2] = IMPEDANCE_WIDTH * self.gravity * dt * dt
+    def nsc_prepare(self, model: mujoco.MjModel, data: mujoco.MjData, dt: float, commit: bool,
+                    vel: np.ndarray, omega: np.ndarray) -> int:
+        """Before an NSC step of ``dt`` from the current state (``vel``, ``omega``: (F, 3) velocities of the
+        floating bodies there [m/s, rad/s]): sets every pair's stiffness, damping and impedance width and
+        returns the number of substeps the step needs (module docstring, NSC). ``commit``: keep the contact
+        events' state (a predictor step leaves it as it was).
 
-    def nsc_commit(self, model: mujoco.MjModel, data: mujoco.MjData, dt: float) -> None:
-        """After a committed NSC step, with ``data`` holding the contacts (``mj_collision``) and velocities of
-        the new state: the "chrono" bounce rule (:data:`sphlink.multibody.contacts.NSC_BOUNCE`) decides, for each
-        pair that has just started to overlap, whether this contact event rebounds (ζ(e)) or settles
-        (ζ = ZETA_MAX, e ≈ 0.14, nearly plastic). With the overlap δ0 and approach speed v_n at the first
-        overlapping state, the gap one step earlier was |v_n|·dt − δ0, and Chrono bounces iff it is below
-        e·|v_n|·dt, i.e. δ0 > (1 − e)·|v_n|·dt, and e·|v_n| exceeds the minimum bounce speed. Decided per piece
-        pair on its deepest point (Chrono decides per contact point)."""
-        if not self.chrono_bounce:
-            return
-        touching = np.zeros(len(self.pairs), bool)
+        Contacts are looked for up to the distance the bodies can close within the step (the pairs' ``gap``:
+        MuJoCo reports those contacts but leaves them out of the solver). A pair's contact *event* begins at the step in
+        which one of its points will close the remaining gap g at its closing speed v (g < v·dt) or already
+        overlaps, and ends when none does. At its beginning it gets, and keeps to its end, the stiffness
+        ω = max(ω_base, v/(NSC_MAX_OVERLAP·r)) (overlap v/ω ≤ NSC_MAX_OVERLAP of the thickness r) and its
+        restitution: e, or under Chrono's rules (:data:`sphlink.multibody.contacts.RESTITUTION_RULES`) e if
+        g < e·v·dt, else e·g/(v·dt), none under the minimum bounce speed. ω returns to ω_base = π/(N·dt) once
+        the pair is nearly at rest (closing speed and overlap a tenth of an impact's). Substeps: enough that
+        every pair's ω·Δt ≤ π/N.
+        """
+        npair = len(self.pairs)
+        if not npair:
+            return 1
+        omega_base = nsc_omega(dt)
+        r = self.settings.thickness
+        speed = np.sqrt((vel * vel).sum(1)) + np.sqrt((omega * omega).sum(1)) * self._rbound_float
+        reach = float(speed.max()) if len(speed) else 0.0  # fastest point of a colliding body [m/s]
+        if (not self.chrono_bounce and not self._omega_event.any()
+                and 2.0 * reach < NSC_MAX_OVERLAP * r * omega_base):
+            # no two bodies can close fast enough to need a stiffer contact: no look-ahead needed
+            if self._base_dt != dt:  # (the pairs keep their parameters from the last such step)
+                k, b = nsc_stiffness(omega_base, self.zeta)
+                model.pair_solref[:, 0] = -k
+                model.pair_solref[:, 1] = -b
+                model.pair_solimp[:, 2] = IMPEDANCE_WIDTH * self.gravity * dt * dt
+                model.pair_gap[:] = 0.0
+                self._base_dt = dt
+            if commit:
+                self._in_event[:] = False
+            return 1
+        self._base_dt = -1.0
+        # MuJoCo detects a pair's contacts up to margin + gap and solves those within margin (0)
+        model.pair_gap[:] = 3.0 * reach * dt  # two bodies closing head-on, and half a step to spare
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        mujoco.mj_comVel(model, data)
+        mujoco.mj_collision(model, data)
+        centre, vel, omega = body_motion(model, data, self._ids)
+        in_event = np.zeros(npair, bool)
+        v_close = np.zeros(npair)
+        depth = np.zeros(npair)
+        gap = np.full(npair, np.inf)
         n = data.ncon
         if n:
             con = data.contact
-            centre, vel, omega = body_motion(model, data, self._ids)
             pair, _, _, vn, _, _ = contact_kernels.contact_kinematics(
                 con.geom[:n], con.frame[:n, :3], con.pos[:n], self.geom_body, self._dyn_pair_index, vel, omega,
                 centre, self.mass)
-            depth = -np.asarray(con.dist[:n], float)
-            pen = (depth > 0) & (pair >= 0)
-            touching[pair[pen]] = True
-            for k in np.unique(pair[pen & ~self._touching[np.maximum(pair, 0)]]):
-                sel = np.nonzero(pen & (pair == k))[0]
-                j = sel[int(np.argmax(depth[sel]))]  # the pair's deepest point decides
-                e, v = float(self.rest[k]), max(0.0, -float(vn[j]))
-                bounce = depth[j] > (1.0 - e) * v * dt and e * v > CHRONO_MIN_BOUNCE_SPEED
-                self._zeta_now[k] = self.zeta[k] if bounce else ZETA_MAX
-        ended = self._touching & ~touching
-        self._zeta_now[ended] = self.zeta[ended]
-        self._touching = touching
+            dist = np.asarray(con.dist[:n], float)
+            near = (pair >= 0) & ((dist <= 0.0) | (dist < -vn * dt))
+            k = pair[near]
+            in_event[k] = True
+            np.maximum.at(v_close, k, -vn[near])
+            np.maximum.at(depth, k, -dist[near])
+            np.minimum.at(gap, k, dist[near])
+        omega_event = np.where(in_event, self._omega_event, 0.0)
+        zeta = np.where(in_event, self._zeta_now, self.zeta)
+        need = v_close / (NSC_MAX_OVERLAP * r) if r > 0 else np.zeros(npair)
+        need = np.where(need > omega_base, need, 0.0)
+        for k in np.nonzero(in_event & ~self._in_event)[0]:  # events that begin in this step
+            if self.chrono_bounce:
+                e, v, g = float(self.rest[k]), float(v_close[k]), float(gap[k])
+                e_now = e if g <= 0.0 or g < e * v * dt else e * g / (v * dt)
+                zeta[k] = damping_ratio(e_now if e_now * v > CHRONO_MIN_BOUNCE_SPEED else 0.0)
+        omega_event = np.maximum(omega_event, need)
+        resting = (v_close < 0.1 * NSC_MAX_OVERLAP * r * omega_base) & (depth < 0.1 * NSC_MAX_OVERLAP * r)
+        omega_event[resting] = 0.0
+        w = np.maximum(omega_base, omega_event)
+        k, b = nsc_stiffness(w, zeta)
+        model.pair_solref[:, 0] = -k
+        model.pair_solref[:, 1] = -b
+        model.pair_solimp[:, 2] = IMPEDANCE_WIDTH * self.gravity * (math.pi / (NSC_STEPS_PER_CONTACT * w)) ** 2
+        if commit:
+            self._in_event, self._zeta_now, self._omega_event = in_event, zeta, omega_event
+        nsub = math.ceil(float(w.max()) / omega_base - 1e-9)
+        return int(min(NSC_MAX_SUBSTEPS, max(1, nsub)))
 
     def nsc_loads(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Contact force and torque (about the centre) on each floating body from MuJoCo's last solve."""
@@ -298,6 +372,8 @@ class ContactModel:
         self.g_eff = np.zeros(len(self.pairs))
         for k, (_, _, i, j) in enumerate(self.pairs):
             self.e_eff[k], self.g_eff[k] = effective_moduli(mats[i], mats[j])
+        beta = chrono_beta if self.chrono_rules else hertz_beta
+        self.beta = np.array([beta(float(e)) for e in self.rest])  # Hertz damping coefficient per pair
 
     def smc_contacts(self, model: mujoco.MjModel, data: mujoco.MjData,
                      lookahead: float = 0.0) -> dict[str, np.ndarray] | None:
@@ -323,8 +399,12 @@ class ContactModel:
         pos = con.pos[:n]
         pair, b1, b2, vn, vt, m_eff = contact_kernels.contact_kinematics(
             con.geom[:n], normal, pos, self.det_geom_body, self._pair_index, vel, omega, centre, self.mass)
+        share, m_point = contact_kernels.contact_masses(b1, b2, normal, pos, centre, self._inv_mass,
+                                                        data.ximat[ids], self._inv_inertia)
+        if not self.chrono_rules:  # Chrono: the body-pair mass at every point (contacts.py, SMC)
+            m_eff = share
         return {"pair": pair, "b1": b1, "b2": b2, "normal": normal, "pos": pos, "delta": -con.dist[:n], "vn": vn,
-                "vt": vt, "m_eff": m_eff, "centre": centre}
+                "vt": vt, "m_eff": m_eff, "m_point": m_point, "centre": centre}
 
     def smc_substeps(self, c: dict[str, np.ndarray] | None, dt: float) -> int:
         """Number of substeps that resolve the stiffest current contact (module docstring)."""
@@ -333,10 +413,11 @@ class ContactModel:
         p = c["pair"]
         r = self.settings.effective_radius
         vn = np.minimum(c["vn"], 0.0)
-        d_peak = (15.0 * c["m_eff"] * vn * vn / (16.0 * self.e_eff[p] * math.sqrt(r))) ** 0.4
+        m = c["m_point"]  # the mass each contact moves alone: its natural frequency
+        d_peak = (15.0 * m * vn * vn / (16.0 * self.e_eff[p] * math.sqrt(r))) ** 0.4
         d = np.maximum(np.maximum(c["delta"], d_peak), 0.0)
         sn = 2.0 * self.e_eff[p] * np.sqrt(r * d)
-        omega = float(np.max(np.sqrt(sn / c["m_eff"])))
+        omega = float(np.max(np.sqrt(sn / m)))
         return int(min(SMC_MAX_SUBSTEPS, max(1, math.ceil(omega * dt / SMC_OMEGA_DT))))
 
     def smc_loads(self, c: dict[str, np.ndarray] | None, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -346,4 +427,4 @@ class ContactModel:
             return np.zeros((nf, 3)), np.zeros((nf, 3))
         return contact_kernels.smc_loads(c["pair"], c["b1"], c["b2"], c["normal"], c["pos"], c["delta"], c["vn"],
                                          c["vt"], c["m_eff"], c["centre"], self._slot, self.e_eff, self.g_eff,
-                                         self.rest, self.mu, self.settings.effective_radius, dt, nf)
+                                         self.beta, self.mu, self.settings.effective_radius, dt, nf)

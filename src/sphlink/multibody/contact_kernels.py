@@ -14,7 +14,7 @@ from numba import njit
 
 from sphlink.multibody.contacts import hertz_contact
 
-__all__ = ["contact_kinematics", "smc_loads", "nsc_loads", "rotate_quats"]
+__all__ = ["contact_kinematics", "contact_masses", "smc_loads", "nsc_loads", "rotate_quats"]
 
 
 @njit(cache=True)
@@ -22,8 +22,8 @@ def contact_kinematics(geom: np.ndarray, normal: np.ndarray, pos: np.ndarray, ge
                        pair_index: np.ndarray, vel: np.ndarray, omega: np.ndarray, centre: np.ndarray,
                        mass: np.ndarray):
     """Per contact: piece pair, bodies b1/b2, normal and tangential velocity of body 2 relative to body 1 at
-    the contact point [m/s] and the effective mass m1·m2/(m1 + m2)/n [kg] of the contact (a fixed body has mass
-    inf; n = the number of contacts between the same two bodies at this instant).
+    the contact point [m/s] and the body-pair mass m1·m2/(m1 + m2) [kg] (a fixed body has mass inf; Chrono's
+    effective mass, see :func:`contact_masses` for the one sphlink uses).
 
     Args:
         geom: (C, 2) geom ids; normal: (C, 3) unit normals from geom 1 to geom 2; pos: (C, 3) points [m];
@@ -53,15 +53,140 @@ def contact_kinematics(geom: np.ndarray, normal: np.ndarray, pos: np.ndarray, ge
         for a in range(3):
             vt[c, a] = vr[a] - v * normal[c, a]
         m_eff[c] = 1.0 / (1.0 / mass[i] + 1.0 / mass[j])
-    # a body pair touching at n points at once shares its effective mass among them (see contacts.py, SMC)
-    for c in range(n):
-        lo, hi = min(b1[c], b2[c]), max(b1[c], b2[c])
-        count = 0
-        for q in range(n):
-            if min(b1[q], b2[q]) == lo and max(b1[q], b2[q]) == hi:
-                count += 1
-        m_eff[c] /= count
     return pair, b1, b2, vn, vt, m_eff
+
+
+@njit(cache=True)
+def _inv_inertia_times(ximat: np.ndarray, inv_inertia: np.ndarray, b: int, w: np.ndarray, out: np.ndarray) -> None:
+    """out = I_b⁻¹·w in the world frame: ``ximat[b]`` (9,) the world-from-principal-axes rotation, row-major
+    (MuJoCo's ``ximat``), and ``inv_inertia[b]`` (3,) the inverse principal moments [1/(kg·m²)]."""
+    out[0] = out[1] = out[2] = 0.0
+    for a in range(3):  # R · diag(1/I) · Rᵀ · w
+        s = (ximat[b, a] * w[0] + ximat[b, 3 + a] * w[1] + ximat[b, 6 + a] * w[2]) * inv_inertia[b, a]
+        out[0] += ximat[b, a] * s
+        out[1] += ximat[b, 3 + a] * s
+        out[2] += ximat[b, 6 + a] * s
+
+
+@njit(cache=True)
+def _uniform_approach_forces(amat: np.ndarray) -> np.ndarray:
+    """A⁺·1 for a symmetric positive semi-definite A (k × k): the forces that change every point's normal
+    speed by 1. Cholesky of A + εI (ε = 1e-8·max A_pp, relative error ~1e-8; a few µs, where an SVD
+    pseudo-inverse took 40 % of an SMC substep with 28 boxes) gives it whenever 1 lies in the range of A (every
+    layout that a translation closes together: a flat face, an edge, a corner); otherwise the residual shows
+    it and the SVD pseudo-inverse (least squares) answers."""
+    k = amat.shape[0]
+    eps = 0.0
+    for p in range(k):
+        eps = max(eps, amat[p, p])
+    eps *= 1e-8
+    low = np.zeros((k, k))
+    ok = True
+    for p in range(k):
+        for q in range(p + 1):
+            v = amat[p, q] + (eps if p == q else 0.0)
+            for r in range(q):
+                v -= low[p, r] * low[q, r]
+            if p == q:
+                if v <= 0.0:
+                    ok = False
+                    break
+                low[p, p] = np.sqrt(v)
+            else:
+                low[p, q] = v / low[q, q]
+        if not ok:
+            break
+    if ok:
+        y = np.empty(k)
+        for p in range(k):  # L·y = 1
+            v = 1.0
+            for r in range(p):
+                v -= low[p, r] * y[r]
+            y[p] = v / low[p, p]
+        f = np.empty(k)
+        for p in range(k - 1, -1, -1):  # Lᵀ·f = y
+            v = y[p]
+            for r in range(p + 1, k):
+                v -= low[r, p] * f[r]
+            f[p] = v / low[p, p]
+        worst = 0.0
+        for p in range(k):
+            v = -1.0
+            for q in range(k):
+                v += amat[p, q] * f[q]
+            worst = max(worst, abs(v))
+        if worst < 1e-6:
+            return f
+    return np.linalg.pinv(amat, rcond=1e-9) @ np.ones(k)
+
+
+@njit(cache=True)
+def contact_masses(b1: np.ndarray, b2: np.ndarray, normal: np.ndarray, pos: np.ndarray, centre: np.ndarray,
+                   inv_mass: np.ndarray, ximat: np.ndarray,
+                   inv_inertia: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Effective masses [kg] of each contact (:mod:`sphlink.multibody.contacts`, SMC). With A (n × n) the
+    contact-space inverse mass matrix of the n points at which the same two bodies touch,
+    A_pq = n_p·n_q·(1/m1 + 1/m2) + Σ_b (r_bp × n_p)·I_b⁻¹·(r_bq × n_q):
+
+    * the share A⁺·1: the mass each point pushes when all the points close together (the Hertz damping's
+      m_eff); a point whose share comes out ≤ 0 (points that cannot all close together, e.g. a body wedged
+      between two opposite walls; 1e-6 of the point mass counts as 0) gets its point mass;
+    * the point mass 1/A_pp: what the point pushes alone (its contact's natural frequency, for substeps).
+
+    Args:
+        b1, b2: (C,) system bodies of each contact; normal: (C, 3) unit normals from body 1 to body 2; pos:
+        (C, 3) points [m]; centre: (B, 3) centres of mass [m]; inv_mass: (B,) 1/m [1/kg] (0: fixed);
+        ximat: (B, 9) principal axes; inv_inertia: (B, 3) inverse principal moments (0: fixed).
+    """
+    n = b1.shape[0]
+    m_eff = np.empty(n)
+    m_point = np.empty(n)
+    done = np.zeros(n, np.bool_)
+    idx = np.empty(n, np.int64)
+    nrm = np.empty((n, 3))  # per point of the current group: its normal from body lo to body hi,
+    w = np.empty((2, n, 3))  # r_bp × n_p for b = lo, hi
+    iw = np.empty((2, n, 3))  # I_b⁻¹·(r_bp × n_p)
+    for c in range(n):
+        if done[c]:
+            continue
+        lo, hi = min(b1[c], b2[c]), max(b1[c], b2[c])
+        k = 0
+        for q in range(c, n):
+            if not done[q] and min(b1[q], b2[q]) == lo and max(b1[q], b2[q]) == hi:
+                idx[k] = q
+                done[q] = True
+                k += 1
+        for p in range(k):
+            q = idx[p]
+            sgn = 1.0 if b2[q] == hi else -1.0
+            for a in range(3):
+                nrm[p, a] = sgn * normal[q, a]
+            for t, b in enumerate((lo, hi)):
+                r0, r1, r2 = pos[q, 0] - centre[b, 0], pos[q, 1] - centre[b, 1], pos[q, 2] - centre[b, 2]
+                w[t, p, 0] = r1 * nrm[p, 2] - r2 * nrm[p, 1]
+                w[t, p, 1] = r2 * nrm[p, 0] - r0 * nrm[p, 2]
+                w[t, p, 2] = r0 * nrm[p, 1] - r1 * nrm[p, 0]
+                _inv_inertia_times(ximat, inv_inertia, b, w[t, p], iw[t, p])
+        im = inv_mass[lo] + inv_mass[hi]
+        if k == 1:
+            a00 = im
+            for t in range(2):
+                a00 += w[t, 0, 0] * iw[t, 0, 0] + w[t, 0, 1] * iw[t, 0, 1] + w[t, 0, 2] * iw[t, 0, 2]
+            m_point[idx[0]] = m_eff[idx[0]] = 1.0 / a00
+            continue
+        amat = np.empty((k, k))
+        for p in range(k):
+            for q in range(k):
+                v = im * (nrm[p, 0] * nrm[q, 0] + nrm[p, 1] * nrm[q, 1] + nrm[p, 2] * nrm[q, 2])
+                for t in range(2):
+                    v += w[t, p, 0] * iw[t, q, 0] + w[t, p, 1] * iw[t, q, 1] + w[t, p, 2] * iw[t, q, 2]
+                amat[p, q] = v
+        for p in range(k):
+            m_point[idx[p]] = 1.0 / amat[p, p]
+        share = _uniform_approach_forces(amat)
+        for p in range(k):
+            m_eff[idx[p]] = share[p] if share[p] > 1e-6 * m_point[idx[p]] else m_point[idx[p]]
+    return m_eff, m_point
 
 
 @njit(cache=True)
@@ -80,15 +205,15 @@ def _add_load(force: np.ndarray, torque: np.ndarray, row: int, f0: float, f1: fl
 @njit(cache=True)
 def smc_loads(pair: np.ndarray, b1: np.ndarray, b2: np.ndarray, normal: np.ndarray, pos: np.ndarray,
               delta: np.ndarray, vn: np.ndarray, vt: np.ndarray, m_eff: np.ndarray, centre: np.ndarray,
-              slot: np.ndarray, e_eff: np.ndarray, g_eff: np.ndarray, rest: np.ndarray, mu: np.ndarray,
+              slot: np.ndarray, e_eff: np.ndarray, g_eff: np.ndarray, beta: np.ndarray, mu: np.ndarray,
               radius: float, dt: float, nf: int):
     """Hertz forces of all contacts summed per floating body: force (nf, 3) [N] and torque about the centre
-    (nf, 3) [N·m]. Per-pair parameters are indexed by ``pair``."""
+    (nf, 3) [N·m]. Per-pair parameters (moduli, damping coefficient β, μ) are indexed by ``pair``."""
     force = np.zeros((nf, 3))
     torque = np.zeros((nf, 3))
     for c in range(pair.shape[0]):
         k = pair[c]
-        fn, t0, t1, t2 = hertz_contact(delta[c], vn[c], vt[c, 0], vt[c, 1], vt[c, 2], e_eff[k], g_eff[k], rest[k],
+        fn, t0, t1, t2 = hertz_contact(delta[c], vn[c], vt[c, 0], vt[c, 1], vt[c, 2], e_eff[k], g_eff[k], beta[k],
                                        mu[k], m_eff[c], radius, dt)
         f0 = fn * normal[c, 0] + t0
         f1 = fn * normal[c, 1] + t1

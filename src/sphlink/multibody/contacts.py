@@ -15,15 +15,18 @@ pull. Such a contact returns a body with the restitution
     e(ζ) = −exp(−ζθ/√(1−ζ²))·(cos θ − ζ/√(1−ζ²)·sin θ),  θ = π − atan2(2ζ√(1−ζ²), 1 − 2ζ²),
 
 (θ = ω_d·t at the instant the force reaches zero, before the overlap closes; for small ζ this is the familiar
-e = exp(−πζ/√(1−ζ²))); :func:`damping_ratio` inverts it. The stiffness is tied to the time step: ω = π/(N·dt)
-with N = :data:`NSC_STEPS_PER_CONTACT` steps per contact, so a contact is always resolved in time; the overlap
-at an impact at speed v is v/ω (N·dt·v/π). Restitution holds at any speed that overlaps the surfaces beyond
-the impedance ramp (below, impacts are softer and more plastic, as Chrono's minimum bounce speed 0.05 m/s
-makes them; its exact rule is the ``nsc_bounce="chrono"`` switch, :data:`NSC_BOUNCE`). Accuracy: the spring
+e = exp(−πζ/√(1−ζ²))); :func:`damping_ratio` inverts it. The stiffness is tied to the time step: ω = π/(N·dt) with
+N = :data:`NSC_STEPS_PER_CONTACT` steps per contact, so a contact is always resolved in time; the overlap at an
+impact at speed v is v/ω (N·dt·v/π). A faster impact, one that would overlap more than
+:data:`~sphlink.multibody.collision.NSC_MAX_OVERLAP` of the thickness, gets the stiffer ω that keeps it there for
+its whole duration, and the step is split into substeps of π/(N·ω) (at 7 m/s and dt = 1.44e-3 with a 25 mm
+thickness: 4 substeps, overlap 12 mm instead of 38 mm). Restitution holds at any speed that overlaps the surfaces
+beyond the impedance ramp (below, impacts are softer and more plastic, as Chrono's minimum bounce speed 0.05 m/s
+makes them; its exact rule is the ``restitution="chrono"`` switch, :data:`RESTITUTION_RULES`). Accuracy: the spring
 starts at the overlap reached in the step where the contact begins, which puts up to (ω·dt)² ≈ 7 % of the impact
-energy in or out depending on where in the step that happens (MuJoCo has no per-pair offset to start it from
-zero). Measured over 20 phases (sphere drops, Euler): rebound −3.2 %..+4.9 % of e²h for e = 0.8 and
-−16 %..+9 % for e = 0.5 (N = 24 halves the spread but doubles the overlap).
+energy in or out depending on where in the step that happens (MuJoCo has no per-pair offset to start it from zero).
+Measured over 20 phases (sphere drops, Euler): rebound −3.2 %..+4.9 % of e²h for e = 0.8 and −16 %..+9 % for e =
+0.5 (N = 24 halves the spread but doubles the overlap).
 
 Resting contacts. The impedance is not constant: 0.5 at zero overlap, rising to 0.99 at an overlap of
 20·g·dt² (:data:`~sphlink.multibody.collision.CONTACT_IMPEDANCE`, ``IMPEDANCE_WIDTH``). Impacts overlap far
@@ -38,34 +41,60 @@ with the flat box's and a ball's rebound within 1 % of e²h. Sticking friction k
 MuJoCo's ``impratio`` (:data:`~sphlink.multibody.collision.FRICTION_IMPRATIO`).
 
 SMC (smooth contacts): the Hertz law of Chrono's ``ChSystemSMC`` with material properties (§2.2), computed by
-sphlink: with δ the overlap, R the effective radius (1 m, as DualSPHysics sets it), m_eff = m1·m2/(m1 + m2)/n
-(n: the number of points at which the same two bodies touch at that instant — see below),
-Sn = 2·E_eff·√(Rδ), St = 8·G_eff·√(Rδ), kn = (2/3)·Sn, kt = St, β = ln e/√(ln²e + π²),
+sphlink: with δ the overlap, R the effective radius (1 m, as DualSPHysics sets it) and m_eff the contact's
+effective mass, Sn = 2·E_eff·√(Rδ), St = 8·G_eff·√(Rδ), kn = (2/3)·Sn, kt = St,
 gn = −2√(5/6)·β·√(Sn·m_eff), gt = −2√(5/6)·β·√(St·m_eff); normal force Fn = kn·δ − gn·vn (vn < 0 closing;
 Fn < 0 → no force), tangential force min(kt·|vt|·Δt + gt·|vt|, μ·Fn) against the tangential slip velocity vt
-(Chrono's one-step tangential displacement δt = |vt|·Δt). Chrono uses the whole m_eff at every contact point,
-so a box landing flat on four corners gets twice the damping of the e it was given (4·gn(m) instead of
-gn(m)·√4) and rebounds to e_eff²·h with e_eff < e (the previous sphlink version, which did the same, made a
-flat soft-wood box rebound to 0.62 m where e² gives 0.93 m); sharing m_eff among the pair's n simultaneous
-contacts gives e for a flat landing (test: within 5 % of e²h, like a sphere) and changes nothing for a single
-contact. Chrono applies no tangential force below a slip velocity of 1e-4 m/s, which lets a resting body
-glide forever at any speed below it (measured: a box settled on a plate drifted at 2.1e-5 m/s, 0.2 mm per
-10 s); sphlink applies the law down to :data:`SLIP_VELOCITY` = 1e-10 m/s, a numerical zero, so the viscous
-part gt·|vt| stops such a glide.
+(Chrono's one-step tangential displacement δt = |vt|·Δt). Chrono applies no tangential force below a slip
+velocity of 1e-4 m/s, which lets a resting body glide forever at any speed below it (measured: a box settled
+on a plate drifted at 2.1e-5 m/s, 0.2 mm per 10 s); sphlink applies the law down to :data:`SLIP_VELOCITY` =
+1e-10 m/s, a numerical zero, so the viscous part gt·|vt| stops such a glide.
+
+Two choices of the law decide whether a contact returns the restitution e it was given (the ``restitution``
+rule, :data:`RESTITUTION_RULES`):
+
+* β. Chrono takes β = ln e/√(ln²e + π²), the relation of a *linear* spring–dashpot. With the Hertz spring and
+  the δ^¼ damping above, the restitution of a contact is a function of β alone (no dependence on speed,
+  mass or modulus), but not that one: Chrono's β returns 0.55 for e = 0.5, 0.32 for e = 0.2 and 0.81 for
+  e = 0.8 (rebound heights +21 %, +164 %, +2 %). sphlink ("exact") takes the β whose Hertz contact returns e
+  (:func:`hertz_beta`, from the dimensionless contact equation, :func:`hertz_restitution`).
+* m_eff. Chrono uses m1·m2/(m1 + m2) of the two bodies at every contact point. That is the mass a contact
+  pushes only when the normal passes through both centres of mass; a box landing on a corner pushes much
+  less (a cube: m/4, so its damping is twice what e asks for and it rebounds far too little), and a box
+  landing flat on n points gets n times the damping of one contact with n× the stiffness where √n is right
+  (so a flat landing depends on how many points the collision detector reports; a flat soft-wood box:
+  rebound 0.62 m where e² gives 0.93 m). sphlink ("exact") uses the mass each
+  contact point pushes when all points of the same two bodies close together: with A the contact-space
+  inverse mass matrix of those points (A_pq = n_p·n_q·(1/m1 + 1/m2) + Σ_b (r_bp × n_p)·I_b⁻¹·(r_bq × n_q)),
+  m_eff = A⁺·1 per point (:func:`sphlink.multibody.contact_kernels.contact_masses`; a point whose share
+  comes out ≤ 0 keeps its point mass 1/A_pp). That is the body mass for a sphere, m/4 for a cube's corner, m/4 at
+  each of a cube's corners landing flat (the pair then rebounds as one contact), and in general the rigid
+  body's own impact law at each point. Links and restricted degrees of freedom are not in A.
+
+SMC substeps follow each contact's point mass 1/A_pp (the frequency of the contact alone), whichever rule.
+
+"chrono" keeps both of Chrono's choices, and its NSC bounce rule: a compatibility switch for reproducing
+DualSPHysics + Chrono results. At e = 0.5 a soft-wood ball then rebounds to 1.21·e²h with SMC and on average
+0.79·e²h with NSC — the seed's "SMC bounces higher than NSC" — but a block landing on a corner rebounds lower
+with SMC (a tilted cube's corner, point mass m/3: 0.37 instead of 0.5). Over 105 throws of the seed's spinning block
+(``examples/collisions/thrown_block_ensemble.py``) the first-rebound apex SMC − NSC is −0.07 ± 0.07 m with
+Chrono's rules and 0.00 ± 0.08 m with exact ones (mean ± standard error): neither orders the two methods.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
 from numba import njit
 
 __all__ = ["Material", "ContactSettings", "ContactError", "combine", "restitution_of_damping", "damping_ratio",
-           "nsc_stiffness", "hertz_contact", "NSC_STEPS_PER_CONTACT", "SLIP_VELOCITY",
-           "effective_moduli", "NSC_BOUNCE", "CHRONO_MIN_BOUNCE_SPEED", "ZETA_MAX"]
+           "nsc_omega", "nsc_stiffness", "hertz_contact", "NSC_STEPS_PER_CONTACT", "SLIP_VELOCITY",
+           "effective_moduli", "RESTITUTION_RULES", "CHRONO_MIN_BOUNCE_SPEED", "ZETA_MAX", "hertz_beta",
+           "chrono_beta", "hertz_restitution"]
 
 #: Steps of the time step per NSC contact (half a period of the contact spring): ω = π/(N·dt).
 NSC_STEPS_PER_CONTACT = 12
@@ -73,14 +102,16 @@ NSC_STEPS_PER_CONTACT = 12
 SLIP_VELOCITY = 1e-10
 
 
-#: NSC restitution rules. "exact": every impact rebounds with e (sphlink's default). "chrono": Chrono's NSC rule
-#: (``ChContactNSC``), a compatibility switch: a contact point bounces only if, at the last step before it
-#: touches, the restituted speed would carry it through the remaining gap within the step
-#: (norm_dist + e·v_n·dt < 0) and e·|v_n| exceeds the minimum bounce speed (DualSPHysics sets 0.05 m/s);
-#: otherwise it settles plastically. Which happens depends on where in a step the contact starts, so only
-#: about a fraction e of Chrono's NSC impacts bounce — the reason DualSPHysics' NSC bodies bounce lower than
-#: its SMC ones (the seed's CaseInitialMotion comparison).
-NSC_BOUNCE = ("exact", "chrono")
+#: How contacts realise the restitution e of their materials. "exact" (sphlink's default): every impact
+#: returns e — NSC through the damping of MuJoCo's contact, SMC through the Hertz β and per-point effective
+#: masses of the module docstring. "chrono": a compatibility switch that reproduces Chrono's rules. SMC: its β
+#: and body-pair masses (module docstring). NSC (``ChContactNSC``): a contact point bounces with e only if, at
+#: the last step before it touches, the restituted speed would carry it through the remaining gap g within the
+#: step (g + e·v_n·dt < 0); otherwise it "settles": the step closes the gap exactly, leaving the approach speed
+#: g/dt, and the next step bounces with e·g/dt. Over where in a step contacts start, about a fraction e of
+#: impacts return e and the others e·u with u uniform in (e, 1) — at e = 0.5 a mean rebound 0.79·e²h. Speeds
+#: below the minimum bounce speed (DualSPHysics sets 0.05 m/s) do not bounce.
+RESTITUTION_RULES = ("exact", "chrono")
 #: Chrono's minimum bounce speed as DualSPHysics sets it (m/s), used by the "chrono" rule.
 CHRONO_MIN_BOUNCE_SPEED = 0.05
 
@@ -100,14 +131,14 @@ class ContactSettings:
     dp: float = 0.0
     effective_radius: float = 1.0
     vtk: str | None = None
-    #: NSC restitution: "exact" (every impact returns e) or "chrono" (Chrono's rule, see :data:`NSC_BOUNCE`)
-    nsc_bounce: str = "exact"
+    #: "exact" (every impact returns e) or "chrono" (Chrono's rules, see :data:`RESTITUTION_RULES`)
+    restitution: str = "exact"
 
     def __post_init__(self) -> None:
         if self.method not in ("NSC", "SMC"):
             raise ContactError(f"contact method {self.method!r} is not NSC (0) or SMC (1)")
-        if self.nsc_bounce not in NSC_BOUNCE:
-            raise ContactError(f"nsc_bounce={self.nsc_bounce!r}: one of {', '.join(NSC_BOUNCE)}")
+        if self.restitution not in RESTITUTION_RULES:
+            raise ContactError(f"restitution={self.restitution!r}: one of {', '.join(RESTITUTION_RULES)}")
 
     @property
     def thickness(self) -> float:
@@ -199,22 +230,88 @@ def damping_ratio(e: float) -> float:
     return 0.5 * (lo + hi)
 
 
-def nsc_stiffness(dt: float, zeta: np.ndarray | float) -> tuple[float, np.ndarray]:
-    """Stiffness k = ω² [1/s²] and damping b = 2ζω [1/s] (per unit mass) of the NSC contacts at step ``dt``."""
-    omega = math.pi / (NSC_STEPS_PER_CONTACT * dt)
+def nsc_omega(dt: float) -> float:
+    """Natural frequency ω = π/(N·dt) [rad/s] of an NSC contact at step ``dt`` (N = NSC_STEPS_PER_CONTACT)."""
+    return math.pi / (NSC_STEPS_PER_CONTACT * dt)
+
+
+def nsc_stiffness(omega: np.ndarray | float, zeta: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+    """Stiffness k = ω² [1/s²] and damping b = 2ζω [1/s] (per unit mass) of NSC contacts of natural frequency
+    ``omega`` [rad/s] and damping ratio ``zeta``."""
+    omega = np.asarray(omega, float)
     return omega * omega, 2.0 * np.asarray(zeta, float) * omega
 
 
 # --------------------------------------------------------------------------- SMC
+def chrono_beta(e: float) -> float:
+    """Chrono's damping coefficient β = ln e/√(ln²e + π²) of restitution ``e`` (≤ 0; the linear-spring
+    relation, see the module docstring)."""
+    loge = math.log(max(e, 1e-6))
+    return loge / math.sqrt(loge * loge + math.pi ** 2)
+
+
+@njit(cache=True)
+def _hertz_rate(d: float, v: float, c: float) -> float:
+    """Overlap acceleration of the dimensionless Hertz contact (m = E_eff·√R = 1): the force (4/3)·δ^1.5 +
+    c·δ^0.25·δ̇ pushes the bodies apart and cannot pull."""
+    if d <= 0.0:
+        return 0.0
+    f = (4.0 / 3.0) * d ** 1.5 + c * d ** 0.25 * v
+    return -f if f > 0.0 else 0.0
+
+
+@njit(cache=True)
+def hertz_restitution(beta: float) -> float:
+    """Restitution of the Hertz law with damping coefficient ``beta`` (module docstring): the dimensionless
+    contact δ̈ = −(4/3)δ^1.5 − c·δ^0.25·δ̇, c = −2√(5/6)·β·√2, from δ = 0 at δ̇ = 1 (RK4, 3·10⁴ steps over
+    the contact, error < 1e-6), until the bodies separate or the force vanishes while they do."""
+    c = -2.0 * math.sqrt(5.0 / 6.0) * beta * math.sqrt(2.0)
+    h = 1e-4
+    d, v = 0.0, 1.0
+    for _ in range(10_000_000):
+        k1d, k1v = v, _hertz_rate(d, v, c)
+        k2d, k2v = v + 0.5 * h * k1v, _hertz_rate(d + 0.5 * h * k1d, v + 0.5 * h * k1v, c)
+        k3d, k3v = v + 0.5 * h * k2v, _hertz_rate(d + 0.5 * h * k2d, v + 0.5 * h * k2v, c)
+        k4d, k4v = v + h * k3v, _hertz_rate(d + h * k3d, v + h * k3v, c)
+        d += h / 6.0 * (k1d + 2.0 * k2d + 2.0 * k3d + k4d)
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+        if v < 0.0 and (d <= 0.0 or _hertz_rate(d, v, c) == 0.0):
+            return -v
+    return 0.0
+
+
+#: Most negative β searched by :func:`hertz_beta` (restitution ~4e-5); smaller e get it.
+BETA_MIN = -100.0
+
+
+@lru_cache(maxsize=256)
+def hertz_beta(e: float) -> float:
+    """The β ≤ 0 whose Hertz contact returns restitution ``e`` exactly (bisection on
+    :func:`hertz_restitution`, which decreases monotonically with −β); 0 for e ≥ 1."""
+    if e >= 1.0:
+        return 0.0
+    lo, hi = BETA_MIN, 0.0
+    if hertz_restitution(lo) >= e:
+        return lo
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        if hertz_restitution(mid) > e:
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi)
+
+
 @njit(cache=True)
 def hertz_contact(delta: float, vn: float, vt0: float, vt1: float, vt2: float, e_eff: float, g_eff: float,
-                  restitution: float, mu: float, m_eff: float, radius: float,
+                  beta: float, mu: float, m_eff: float, radius: float,
                   dt: float) -> tuple[float, float, float, float]:
     """Hertz contact force of Chrono's SMC law on one contact (module docstring).
 
     Args:
         delta: overlap [m] (> 0 in contact); vn: normal relative velocity [m/s] (< 0 closing); vt0..vt2:
-        tangential relative velocity (body 2 relative to body 1) [m/s]; e_eff, g_eff [Pa]; restitution, mu;
+        tangential relative velocity (body 2 relative to body 1) [m/s]; e_eff, g_eff [Pa]; beta: the damping
+        coefficient β ≤ 0 (:func:`hertz_beta` or :func:`chrono_beta`); mu;
         m_eff [kg]; radius: effective radius R [m]; dt: step [s].
     Returns:
         The normal force magnitude Fn [N] (pushing body 2 along the normal) and the tangential force on
@@ -224,8 +321,6 @@ def hertz_contact(delta: float, vn: float, vt0: float, vt1: float, vt2: float, e
     sq = math.sqrt(radius * d)
     sn = 2.0 * e_eff * sq
     st = 8.0 * g_eff * sq
-    loge = math.log(max(restitution, 1e-6))
-    beta = loge / math.sqrt(loge * loge + math.pi ** 2)
     c = -2.0 * math.sqrt(5.0 / 6.0) * beta
     gn = c * math.sqrt(sn * m_eff)
     gt = c * math.sqrt(st * m_eff)

@@ -145,7 +145,7 @@ class MujocoEngine:
         if self.contacts is not None:
             self.contacts.bind(m, self._bid, self._float_bodies)
         self._contact_load = (np.zeros((len(self._float_bodies), 3)), np.zeros((len(self._float_bodies), 3)))
-        self.substeps = 1  #: SMC substeps of the last advance
+        self.substeps = 1  #: substeps of the last advance (NSC impacts, SMC stiff contacts)
         self._mass = np.array([system.bodies[i].mass for i in self._float_bodies])
         self._link_joints = {name: [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in js]
                              for name, js in self._link_joint_names.items()}
@@ -528,16 +528,10 @@ class MujocoEngine:
                 self._commit_save()
                 self._report = self._make_report(loads)
             return new
+        fresh = self._paused  # velocities that differ from the committed state's
         if self._paused:
             self._set_initial_velocities(self.system)
         self._update_coefficients(t)
-        m.opt.timestep = dt
-        if m.neq:
-            m.eq_solref[:, 0] = 2.0 * dt
-            m.eq_solref[:, 1] = 1.0
-        if m.ntendon:
-            m.tendon_solref_fri[:, 0] = 2.0 * dt
-            m.tendon_solref_fri[:, 1] = 1.0
         d.xfrc_applied[:] = 0.0
         f = np.asarray(loads.force, float).reshape(-1, 3)
         tq = np.asarray(loads.torque, float).reshape(-1, 3)
@@ -546,12 +540,10 @@ class MujocoEngine:
         imposed = self._impose_velocities(t)
         cm = self.contacts
         if cm is not None and cm.smc:
+            self._set_step(dt)
             contact_load = self._smc_steps(t, dt, f, tq)
         else:
-            if cm is not None:
-                cm.update_nsc(dt)
-            mujoco.mj_step(m, d)
-            contact_load = cm.nsc_loads(d) if cm is not None else None
+            contact_load = self._nsc_steps(t, dt, commit, fresh or imposed)
         self._friction = self._tendon_friction()  # before the efc arrays are rebuilt below
         if imposed:
             self._impose_velocities(t + dt)
@@ -564,9 +556,6 @@ class MujocoEngine:
             mujoco.mj_kinematics(m, d)
             mujoco.mj_comPos(m, d)
             mujoco.mj_comVel(m, d)
-        if commit and cm is not None and cm.chrono_bounce:
-            mujoco.mj_collision(m, d)  # contacts at the new state (the efc arrays keep the step's forces)
-            cm.nsc_commit(m, d, dt)
         new = self._read_states()
         if commit:
             self._paused = False
@@ -576,6 +565,50 @@ class MujocoEngine:
             self._report = self._make_report(loads)
             self._commit_save(new)
         return new
+
+    def _set_step(self, h: float) -> None:
+        """Integrator step h, and the joints' and dry frictions' constraint time constant 2h."""
+        m = self.model
+        m.opt.timestep = h
+        if m.neq:
+            m.eq_solref[:, 0] = 2.0 * h
+            m.eq_solref[:, 1] = 1.0
+        if m.ntendon:
+            m.tendon_solref_fri[:, 0] = 2.0 * h
+            m.tendon_solref_fri[:, 1] = 1.0
+
+    def _nsc_steps(self, t: float, dt: float, commit: bool,
+                   fresh: bool) -> tuple[np.ndarray, np.ndarray] | None:
+        """NSC (or no contacts): MuJoCo steps, the step split into substeps when an impact needs a stiffer
+        contact (:meth:`sphlink.multibody.collision.ContactModel.nsc_prepare`). ``fresh``: the velocities were
+        set after the restore (imposed, or the end of FtPause), so the committed state's are not the current
+        ones. Returns the mean contact force and torque per floating body (None without contacts)."""
+        m, d, cm = self.model, self.data, self.contacts
+        if cm is None or not cm.active:
+            self._set_step(dt)
+            mujoco.mj_step(m, d)
+            self.substeps = 1
+            return cm.nsc_loads(d) if cm is not None else None
+        if fresh:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            mujoco.mj_comVel(m, d)
+            _, vel, omega = body_motion(m, d, self._float_bid)
+        else:  # the step starts from the committed state (advance restored it)
+            vel, omega = self._c_state.vel, self._c_state.omega
+        nsub = cm.nsc_prepare(m, d, dt, commit, vel, omega)
+        h = dt / nsub
+        self._set_step(h)
+        acc_f = acc_t = None
+        for k in range(nsub):
+            if k:
+                self._impose_velocities(t + k * h)
+            mujoco.mj_step(m, d)
+            cf, ct = cm.nsc_loads(d)
+            acc_f, acc_t = (cf, ct) if acc_f is None else (acc_f + cf, acc_t + ct)
+        self._set_step(dt)
+        self.substeps = nsub
+        return acc_f / nsub, acc_t / nsub
 
     def _smc_steps(self, t: float, dt: float, force: np.ndarray, torque: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """SMC: Hertz forces from the detection model, applied through ``xfrc_applied``; the step split into

@@ -166,10 +166,10 @@ class MultibodySystem:
         return -1
 
     @classmethod
-    def from_case(cls, case: Case, particles: ParticleSet, nsc_bounce: str = "exact") -> MultibodySystem:
+    def from_case(cls, case: Case, particles: ParticleSet, restitution: str = "exact") -> MultibodySystem:
         """The floating bodies of a case (one per floating mk block), with GenCase's mass properties.
 
-        ``nsc_bounce``: the NSC restitution rule of the collisions (:data:`sphlink.multibody.contacts.NSC_BOUNCE`).
+        ``restitution``: how the collisions realise e (:data:`sphlink.multibody.contacts.RESTITUTION_RULES`).
         """
         chrono = getattr(case, "chrono", None)
         bodies = []
@@ -200,13 +200,13 @@ class MultibodySystem:
             links = _links(chrono, bodies)
             extra["chrono"] = chrono
             if chrono.use_collision:
-                contacts, bodies = _collisions(case, chrono, particles, bodies, nsc_bounce)
+                contacts, bodies = _collisions(case, chrono, particles, bodies, restitution)
         return cls(bodies=tuple(bodies), gravity=np.asarray(particles.constants.gravity, float), is2d=case.is2d,
                    ftpause=float(case.parameters["FtPause"]), links=links, contacts=contacts, extra=extra)
 
 
 def _collisions(case: Case, chrono: Any, particles: ParticleSet, bodies: list[Body],
-                nsc_bounce: str = "exact") -> tuple[Any, list[Body]]:
+                restitution: str = "exact") -> tuple[Any, list[Body]]:
     """Contact settings and the collision geometry of every body with a ``modelfile`` (spec §2.3–2.4)."""
     import dataclasses
 
@@ -227,7 +227,7 @@ def _collisions(case: Case, chrono: Any, particles: ParticleSet, bodies: list[Bo
                         line=chrono.line, element="collision")
     dp = float(case.definition.dp)
     settings = ContactSettings(method=col.method_name, distancedp=float(col.distancedp), dp=dp,
-                               nsc_bounce=nsc_bounce)
+                               restitution=restitution)
     r = settings.thickness
     shapes = particles.shapes
     out = []

@@ -211,20 +211,23 @@ def test_thrown_block_nsc_and_smc_agree_over_many_throws():
     returning e, the first-rebound apex of SMC and NSC agree on average, |mean difference| < 3 standard
     errors. Measured over 105 throws: SMC − NSC = −0.000 ± 0.076 m (exact), −0.066 ± 0.066 m (Chrono's
     rules), SMC higher in 53 and 44 of them."""
-    spec = importlib.util.spec_from_file_location("thrown", ROOT / "examples/collisions/thrown_block_ensemble.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)  # type: ignore[union-attr]
+    mod = _example_module("thrown_block_ensemble")
     res = mod.ensemble(range(0, 15, 2), (5.0, 6.0, 7.0), rules=("exact",))
     d = res[("SMC", "exact")] - res[("NSC", "exact")]
     se = d.std(ddof=1) / np.sqrt(len(d))
     assert abs(d.mean()) < 3 * se, (d.mean(), se)
 
 
-def _tank_module():
-    spec = importlib.util.spec_from_file_location("boxes_in_tank", ROOT / "examples/collisions/boxes_in_tank.py")
+def _example_module(name: str):
+    """A script of examples/collisions, imported."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / "collisions" / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)  # type: ignore[union-attr]
     return mod
+
+
+def _tank_module():
+    return _example_module("boxes_in_tank")
 
 
 @pytest.mark.slow

@@ -4,7 +4,7 @@ Run: ``python examples/collisions/boxes_in_tank.py [NSC|SMC] [t_end] [dt]`` (def
 The tank is a drawn ``boxfill all^top`` (five walls, thin boxes); the boxes (0.1 m, pvc) are stacked 3×3×3
 with small gaps, the ball (steel, r = 0.06 m) dropped above them; dp = 0.02 m, distancedp = 0.5.
 
-Measured here (2 cores, idle; 2026-12-15): 1 s at dt = 1e-4 takes 2.0 s of engine time with NSC and 6.5 s
+Measured here (2 cores, idle; 2026-12-15): 1 s at dt = 1e-4 takes 1.6 s of engine time with NSC and 5.7 s
 with SMC (4.0 substeps per step on average: SMC substeps resolve each contact point's own frequency); deepest
 overlap 0.42 mm (NSC) / 0.11 mm (SMC), limit distancedp·dp = 10 mm.
 """

@@ -29,7 +29,7 @@ import numpy as np
 
 from sphlink.multibody.interface import BodyLoads, BodyStates, Engine
 from sphlink.multibody.system import MultibodySystem, series_value
-from sphlink.sph.floating import body_force_sums, place_rigid
+from sphlink.sph.floating import body_force_sums, body_index, place_rigid
 
 __all__ = ["FloatingCoupling", "CouplingContext"]
 
@@ -97,10 +97,7 @@ class FloatingCoupling:
 
     def body_of(self, mk: np.ndarray) -> np.ndarray:
         """Body index of each particle (−1 for particles of no body)."""
-        out = np.full(len(mk), -1, dtype=np.int32)
-        ok = mk < len(self._mk_to_body)
-        out[ok] = self._mk_to_body[mk[ok]]
-        return out
+        return body_index(np.asarray(mk), self._mk_to_body)
 
     def _external(self, t: float, dt: float, states: BodyStates) -> None:
         self.ext_force[:] = 0.0

@@ -49,7 +49,7 @@ from sphlink.multibody.contacts import (
 )
 from sphlink.multibody.geometry import BodyGeometry, CollisionShape
 
-__all__ = ["ContactModel", "ContactError", "cross_rows", "body_motion", "SMC_OMEGA_DT", "SMC_MAX_SUBSTEPS",
+__all__ = ["ContactModel", "ContactError", "body_motion", "SMC_OMEGA_DT", "SMC_MAX_SUBSTEPS",
            "CONTACT_IMPEDANCE", "IMPEDANCE_WIDTH", "FRICTION_IMPRATIO", "NSC_MAX_OVERLAP", "NSC_MAX_SUBSTEPS"]
 
 #: Largest ω·Δt of an SMC contact within one substep (0.2: ~15 substeps per contact; the sphere rebound is
@@ -76,28 +76,13 @@ def _fmt(v) -> str:
     return " ".join(repr(float(x)) for x in np.asarray(v, float).ravel())
 
 
-def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of (N, 3) arrays: ``np.cross`` without its axis handling, ~6x faster on the few
-    dozen rows of a contact set (it runs several times per step)."""
-    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
-    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
-    out = np.empty((len(a), 3))
-    out[:, 0] = a1 * b2 - a2 * b1
-    out[:, 1] = a2 * b0 - a0 * b2
-    out[:, 2] = a0 * b1 - a1 * b0
-    return out
-
-
 def body_motion(model: mujoco.MjModel, data: mujoco.MjData,
                 bid: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centre of mass [m], its velocity [m/s] and the angular velocity [rad/s] (world frame, (N, 3) each) of the
     MuJoCo bodies ``bid``. ``cvel`` = (ω, v) of the point ``subtree_com[root]`` moving with the body, moved to
     the centre of mass (what ``mj_objectVelocity`` does, for all bodies at once); needs ``mj_comVel``."""
-    centre = data.xipos[bid].copy()
-    cvel = data.cvel[bid]
-    omega = cvel[:, :3].copy()
-    vel = cvel[:, 3:] + cross_rows(omega, centre - data.subtree_com[model.body_rootid[bid]])
-    return centre, vel, omega
+    return contact_kernels.body_motion(data.xipos, data.cvel, data.subtree_com, model.body_rootid,
+                                       np.asarray(bid, np.int64))
 
 
 def _quat(rot: np.ndarray) -> np.ndarray:
@@ -230,7 +215,9 @@ class ContactModel:
                 if i >= 0:
                     arm = np.linalg.norm(model.geom_pos[g] - model.body_ipos[model.geom_bodyid[g]])
                     self._rbound[i] = max(self._rbound[i], arm + float(model.geom_rbound[g]))
-        self._rbound_float = self._rbound[np.asarray(float_bodies, int)]
+        body_pairs = sorted({(i, j) for _, _, i, j in self.pairs})  # the body pairs that may touch
+        self._bpair_i = np.array([i for i, _ in body_pairs], np.int64)
+        self._bpair_j = np.array([j for _, j in body_pairs], np.int64)
         floating = np.isfinite(self.mass)
         self._inv_mass = np.where(floating, 1.0 / self.mass, 0.0)
         inertia = np.asarray(model.body_inertia, float)[self._ids]
@@ -261,46 +248,36 @@ class ContactModel:
             return 1
         omega_base = nsc_omega(dt)
         r = self.settings.thickness
-        speed = np.sqrt((vel * vel).sum(1)) + np.sqrt((omega * omega).sum(1)) * self._rbound_float
-        reach = float(speed.max()) if len(speed) else 0.0  # fastest point of a colliding body [m/s]
+        closing = contact_kernels.max_closing_speed(self._bpair_i, self._bpair_j, vel, omega, self._slot,
+                                                    self._rbound)  # no two bodies approach faster [m/s]
         if (not self.chrono_bounce and not self._omega_event.any()
-                and 2.0 * reach < NSC_MAX_OVERLAP * r * omega_base):
+                and closing < NSC_MAX_OVERLAP * r * omega_base):
             # no two bodies can close fast enough to need a stiffer contact: no look-ahead needed
             if self._base_dt != dt:  # (the pairs keep their parameters from the last such step)
-                k, b = nsc_stiffness(omega_base, self.zeta)
-                model.pair_solref[:, 0] = -k
-                model.pair_solref[:, 1] = -b
+                if self._base_dt < 0.0:  # coming from a step with look-ahead and events
+                    model.pair_gap[:] = 0.0
+                    self._zeta2 = 2.0 * self.zeta
+                model.pair_solref[:, 0] = -omega_base * omega_base  # nsc_stiffness(ω_base, ζ), in place
+                np.multiply(self._zeta2, -omega_base, out=model.pair_solref[:, 1])
                 model.pair_solimp[:, 2] = IMPEDANCE_WIDTH * self.gravity * dt * dt
-                model.pair_gap[:] = 0.0
                 self._base_dt = dt
             if commit:
                 self._in_event[:] = False
             return 1
         self._base_dt = -1.0
         # MuJoCo detects a pair's contacts up to margin + gap and solves those within margin (0)
-        model.pair_gap[:] = 3.0 * reach * dt  # two bodies closing head-on, and half a step to spare
+        model.pair_gap[:] = 1.5 * closing * dt  # what can close within the step, and half a step to spare
         mujoco.mj_kinematics(model, data)
         mujoco.mj_comPos(model, data)
         mujoco.mj_comVel(model, data)
         mujoco.mj_collision(model, data)
         centre, vel, omega = body_motion(model, data, self._ids)
-        in_event = np.zeros(npair, bool)
-        v_close = np.zeros(npair)
-        depth = np.zeros(npair)
-        gap = np.full(npair, np.inf)
         n = data.ncon
-        if n:
-            con = data.contact
-            pair, _, _, vn, _, _ = contact_kernels.contact_kinematics(
-                con.geom[:n], con.frame[:n, :3], con.pos[:n], self.geom_body, self._dyn_pair_index, vel, omega,
-                centre, self.mass)
-            dist = np.asarray(con.dist[:n], float)
-            near = (pair >= 0) & ((dist <= 0.0) | (dist < -vn * dt))
-            k = pair[near]
-            in_event[k] = True
-            np.maximum.at(v_close, k, -vn[near])
-            np.maximum.at(depth, k, -dist[near])
-            np.minimum.at(gap, k, dist[near])
+        con = data.contact
+        pair, _, _, vn, _, _ = contact_kernels.contact_kinematics(
+            con.geom[:n], con.frame[:n, :3], con.pos[:n], self.geom_body, self._dyn_pair_index, vel, omega, centre,
+            self.mass)
+        in_event, v_close, depth, gap = contact_kernels.contact_events(pair, vn, con.dist[:n], dt, npair)
         omega_event = np.where(in_event, self._omega_event, 0.0)
         zeta = np.where(in_event, self._zeta_now, self.zeta)
         need = v_close / (NSC_MAX_OVERLAP * r) if r > 0 else np.zeros(npair)

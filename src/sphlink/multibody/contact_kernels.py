@@ -14,7 +14,33 @@ from numba import njit
 
 from sphlink.multibody.contacts import hertz_contact
 
-__all__ = ["contact_kinematics", "contact_masses", "smc_loads", "nsc_loads", "rotate_quats"]
+__all__ = ["body_motion", "contact_kinematics", "contact_masses", "smc_loads", "nsc_loads", "rotate_quats",
+           "max_closing_speed", "contact_events"]
+
+
+@njit(cache=True)
+def body_motion(xipos: np.ndarray, cvel: np.ndarray, subtree_com: np.ndarray, rootid: np.ndarray,
+                bid: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Centre of mass, its velocity and the angular velocity (N, 3) of MuJoCo bodies ``bid`` from MuJoCo's
+    ``xipos``, ``cvel`` (ω, v at ``subtree_com`` of the root) and ``body_rootid``
+    (:func:`sphlink.multibody.collision.body_motion`)."""
+    n = bid.shape[0]
+    centre = np.empty((n, 3))
+    vel = np.empty((n, 3))
+    omega = np.empty((n, 3))
+    for k in range(n):
+        b = bid[k]
+        r = rootid[b]
+        for a in range(3):
+            centre[k, a] = xipos[b, a]
+            omega[k, a] = cvel[b, a]
+        d0 = centre[k, 0] - subtree_com[r, 0]
+        d1 = centre[k, 1] - subtree_com[r, 1]
+        d2 = centre[k, 2] - subtree_com[r, 2]
+        vel[k, 0] = cvel[b, 3] + omega[k, 1] * d2 - omega[k, 2] * d1
+        vel[k, 1] = cvel[b, 4] + omega[k, 2] * d0 - omega[k, 0] * d2
+        vel[k, 2] = cvel[b, 5] + omega[k, 0] * d1 - omega[k, 1] * d0
+    return centre, vel, omega
 
 
 @njit(cache=True)
@@ -187,6 +213,49 @@ def contact_masses(b1: np.ndarray, b2: np.ndarray, normal: np.ndarray, pos: np.n
         for p in range(k):
             m_eff[idx[p]] = share[p] if share[p] > 1e-6 * m_point[idx[p]] else m_point[idx[p]]
     return m_eff, m_point
+
+
+@njit(cache=True)
+def max_closing_speed(bi: np.ndarray, bj: np.ndarray, vel: np.ndarray, omega: np.ndarray, slot: np.ndarray,
+                      rbound: np.ndarray) -> float:
+    """Bound on the speed at which any point of body bi[p] can approach any point of body bj[p], over all body
+    pairs p [m/s]: |v_i − v_j| + |ω_i|·R_i + |ω_j|·R_j. ``vel``, ``omega``: (F, 3) of the floating bodies,
+    ``slot``: floating row of each system body (−1: not moving), ``rbound``: (B,) reach of each body's geoms
+    from its centre of mass [m]."""
+    worst = 0.0
+    for p in range(bi.shape[0]):
+        i, j = bi[p], bj[p]
+        si, sj = slot[i], slot[j]
+        d0 = d1 = d2 = 0.0
+        spin = 0.0
+        if si >= 0:
+            d0, d1, d2 = vel[si, 0], vel[si, 1], vel[si, 2]
+            spin += np.sqrt(omega[si, 0] ** 2 + omega[si, 1] ** 2 + omega[si, 2] ** 2) * rbound[i]
+        if sj >= 0:
+            d0, d1, d2 = d0 - vel[sj, 0], d1 - vel[sj, 1], d2 - vel[sj, 2]
+            spin += np.sqrt(omega[sj, 0] ** 2 + omega[sj, 1] ** 2 + omega[sj, 2] ** 2) * rbound[j]
+        worst = max(worst, np.sqrt(d0 * d0 + d1 * d1 + d2 * d2) + spin)
+    return worst
+
+
+@njit(cache=True)
+def contact_events(pair: np.ndarray, vn: np.ndarray, dist: np.ndarray, dt: float, npair: int):
+    """Per piece pair, from the contacts found ahead of a step: whether one of its points overlaps or closes
+    its gap within ``dt`` (an event), the fastest closing speed and deepest overlap of those points [m/s, m] and
+    their smallest gap [m] (inf: none)."""
+    on = np.zeros(npair, np.bool_)
+    v_close = np.zeros(npair)
+    depth = np.zeros(npair)
+    gap = np.full(npair, np.inf)
+    for c in range(pair.shape[0]):
+        k = pair[c]
+        if k < 0 or not (dist[c] <= 0.0 or dist[c] < -vn[c] * dt):
+            continue
+        on[k] = True
+        v_close[k] = max(v_close[k], -vn[c])
+        depth[k] = max(depth[k], -dist[c])
+        gap[k] = min(gap[k], dist[c])
+    return on, v_close, depth, gap
 
 
 @njit(cache=True)

@@ -597,6 +597,11 @@ class MujocoEngine:
         else:  # the step starts from the committed state (advance restored it)
             vel, omega = self._c_state.vel, self._c_state.omega
         nsub = cm.nsc_prepare(m, d, dt, commit, vel, omega)
+        self.substeps = nsub
+        if nsub == 1:
+            self._set_step(dt)
+            mujoco.mj_step(m, d)
+            return cm.nsc_loads(d)
         h = dt / nsub
         self._set_step(h)
         acc_f = acc_t = None
@@ -607,7 +612,6 @@ class MujocoEngine:
             cf, ct = cm.nsc_loads(d)
             acc_f, acc_t = (cf, ct) if acc_f is None else (acc_f + cf, acc_t + ct)
         self._set_step(dt)
-        self.substeps = nsub
         return acc_f / nsub, acc_t / nsub
 
     def _smc_steps(self, t: float, dt: float, force: np.ndarray, torque: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -51,6 +51,18 @@ def place_particle(i, k, j, pos, vel, r0, centers, rot, v, w):
     vel[i, 2] = v[k, 2] + w[k, 0] * ry - w[k, 1] * rx
 
 
+@njit(cache=True)
+def body_index(mk: np.ndarray, mk_to_body: np.ndarray) -> np.ndarray:
+    """Body index of each particle from its mk (−1: no body); one pass, no temporaries (it runs on every
+    particle twice per step)."""
+    out = np.empty(mk.shape[0], np.int32)
+    nmk = mk_to_body.shape[0]
+    for i in range(mk.shape[0]):
+        m = mk[i]
+        out[i] = mk_to_body[m] if 0 <= m < nmk else -1
+    return out
+
+
 @njit(parallel=True, cache=True)
 def _force_sums(ace, mass, pos, body_of, centers, nchunks):
     n = ace.shape[0]

@@ -150,7 +150,8 @@ def test_hertz_restitution_is_a_function_of_beta_alone_and_hertz_beta_inverts_it
 def test_contact_masses_of_a_cube_on_a_plate():
     """A cube (m = 2 kg, a = 0.1 m) on a fixed plate: flat on its 4 corners, each pushes m/4 (the 4 points
     closing together move the whole cube); one corner alone pushes its point mass 1/(1/m + 3/m) = m/4 too;
-    through the centre (a sphere's contact) the whole mass; two equal cubes meeting face to face: half."""
+    through the centre (a sphere's contact) the whole mass; two equal cubes meeting face to face: half the mass
+    in all (m/8 per point); a rotated body with unequal moments: 1/(1/m + w·R·diag(1/I)·Rᵀ·w), w = r × n."""
     from sphlink.multibody.contact_kernels import contact_masses
 
     m, a = 2.0, 0.1
@@ -181,6 +182,17 @@ def test_contact_masses_of_a_cube_on_a_plate():
     centre2 = np.array([[0.0, 0.0, -a / 2], [0.0, 0.0, a / 2]])
     inv_i2 = np.full((2, 3), 6.0 / (m * a * a))
     np.testing.assert_allclose(contact_masses(b1, b2, up, corners, centre2, two, ximat, inv_i2)[0], m / 8, rtol=1e-6)
+    # principal axes turned (MuJoCo's row-major ximat) and unequal moments
+    ang = 0.7
+    rot = np.array([[np.cos(ang), -np.sin(ang), 0.0], [np.sin(ang), np.cos(ang), 0.0], [0.0, 0.0, 1.0]])
+    rot = rot @ np.array([[1.0, 0.0, 0.0], [0.0, np.cos(0.4), -np.sin(0.4)], [0.0, np.sin(0.4), np.cos(0.4)]])
+    moments = np.array([0.002, 0.005, 0.011])
+    xi = np.vstack([np.eye(3).ravel(), rot.ravel()])
+    inv_r = np.vstack([np.zeros(3), 1.0 / moments])
+    pt = np.array([[0.03, -0.04, 0.0]])
+    _, point = contact_masses(b1[:1], b2[:1], up[:1], pt, centre, inv_m, xi, inv_r)
+    w = np.cross(pt[0] - centre[1], up[0])
+    np.testing.assert_allclose(point[0], 1.0 / (1.0 / m + w @ rot @ np.diag(1.0 / moments) @ rot.T @ w), rtol=1e-12)
     # wedged between two opposite walls: the two points cannot close together (1 is not in the range of A), the
     # least-squares shares vanish and each point keeps its own mass
     sides = np.array([[-a / 2, 0.0, a / 2], [a / 2, 0.0, a / 2]])

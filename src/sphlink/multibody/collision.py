@@ -137,7 +137,6 @@ class ContactModel:
             self.mu[k], self.rest[k] = combine(self.materials[i], self.materials[j])
         self.zeta = np.array([damping_ratio(e) for e in self.rest])
         self.chrono_rules = settings.restitution == "chrono"  # Chrono's restitution rules (compatibility)
-        self.chrono_bounce = self.chrono_rules and not self.smc
         # NSC contact events (nsc_prepare): per pair, whether one is on, its ζ and its held stiffness ω (0: ω_base)
         self._in_event = np.zeros(len(self.pairs), bool)
         self._zeta_now = self.zeta.copy()
@@ -250,15 +249,15 @@ class ContactModel:
         r = self.settings.thickness
         closing = contact_kernels.max_closing_speed(self._bpair_i, self._bpair_j, vel, omega, self._slot,
                                                     self._rbound)  # no two bodies approach faster [m/s]
-        if (not self.chrono_bounce and not self._omega_event.any()
+        if (not self.chrono_rules and not self._omega_event.any()
                 and closing < NSC_MAX_OVERLAP * r * omega_base):
             # no two bodies can close fast enough to need a stiffer contact: no look-ahead needed
             if self._base_dt != dt:  # (the pairs keep their parameters from the last such step)
-                if self._base_dt < 0.0:  # coming from a step with look-ahead and events
+                if self._base_dt < 0.0:  # coming from a step with look-ahead
                     model.pair_gap[:] = 0.0
-                    self._zeta2 = 2.0 * self.zeta
-                model.pair_solref[:, 0] = -omega_base * omega_base  # nsc_stiffness(ω_base, ζ), in place
-                np.multiply(self._zeta2, -omega_base, out=model.pair_solref[:, 1])
+                k, b = nsc_stiffness(omega_base, self.zeta)
+                model.pair_solref[:, 0] = -k
+                model.pair_solref[:, 1] = -b
                 model.pair_solimp[:, 2] = IMPEDANCE_WIDTH * self.gravity * dt * dt
                 self._base_dt = dt
             if commit:
@@ -283,7 +282,7 @@ class ContactModel:
         need = v_close / (NSC_MAX_OVERLAP * r) if r > 0 else np.zeros(npair)
         need = np.where(need > omega_base, need, 0.0)
         for k in np.nonzero(in_event & ~self._in_event)[0]:  # events that begin in this step
-            if self.chrono_bounce:
+            if self.chrono_rules:
                 e, v, g = float(self.rest[k]), float(v_close[k]), float(gap[k])
                 e_now = e if g <= 0.0 or g < e * v * dt else e * g / (v * dt)
                 zeta[k] = damping_ratio(e_now if e_now * v > CHRONO_MIN_BOUNCE_SPEED else 0.0)

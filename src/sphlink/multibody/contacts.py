@@ -214,20 +214,25 @@ def restitution_of_damping(zeta: float) -> float:
 ZETA_MAX = 0.98
 
 
+def _bisect(restitution, e: float, undamped: float, damped: float, steps: int) -> float:
+    """The damping parameter between ``undamped`` (restitution 1) and ``damped`` (restitution below ``e``)
+    whose ``restitution(parameter)`` is ``e``: bisection (the restitution falls monotonically with damping)."""
+    for _ in range(steps):
+        mid = 0.5 * (undamped + damped)
+        if restitution(mid) > e:
+            undamped = mid
+        else:
+            damped = mid
+    return 0.5 * (undamped + damped)
+
+
 def damping_ratio(e: float) -> float:
     """Damping ratio ζ whose contact gives restitution ``e`` (bisection on :func:`restitution_of_damping`)."""
     if e >= 1.0:
         return 0.0
     if e <= restitution_of_damping(ZETA_MAX):
         return ZETA_MAX
-    lo, hi = 0.0, ZETA_MAX
-    for _ in range(80):
-        mid = 0.5 * (lo + hi)
-        if restitution_of_damping(mid) > e:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return _bisect(restitution_of_damping, e, 0.0, ZETA_MAX, 80)
 
 
 def nsc_omega(dt: float) -> float:
@@ -290,16 +295,9 @@ def hertz_beta(e: float) -> float:
     :func:`hertz_restitution`, which decreases monotonically with −β); 0 for e ≥ 1."""
     if e >= 1.0:
         return 0.0
-    lo, hi = BETA_MIN, 0.0
-    if hertz_restitution(lo) >= e:
-        return lo
-    for _ in range(50):
-        mid = 0.5 * (lo + hi)
-        if hertz_restitution(mid) > e:
-            hi = mid
-        else:
-            lo = mid
-    return 0.5 * (lo + hi)
+    if hertz_restitution(BETA_MIN) >= e:
+        return BETA_MIN
+    return _bisect(hertz_restitution, e, 0.0, BETA_MIN, 50)
 
 
 @njit(cache=True)

@@ -173,28 +173,61 @@ def gencase(case: Path, outdir: Path, strict: bool) -> None:
 @click.option("--device", type=click.Choice(["cpu", "gpu"]), default="cpu", show_default=True,
               help="run the fluid step on the CPU (Numba) or on an NVIDIA GPU (numba-cuda: pip install sphlink[gpu])")
 @click.option("--no-progress", is_flag=True, help="no progress bar")
+@click.option("--restart", is_flag=True,
+              help="continue the run in the output folder from its last checkpoint (with the options it was started "
+              "with; --tmax may be larger), leaving the files of a run that never stopped")
+@click.option("--checkpoint-every", "checkpoint_every", default="10min", show_default=True,
+              help="periodic checkpoints: simulated seconds ('0.5s'), outputs ('10out'), wall-clock minutes "
+              "('30min') or 'none'; a run also writes one at its end and on Ctrl-C/SIGTERM (restart/, last two kept)")
 @_strict_option
 @_user_errors
 def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None, threads: int | None,
         dp: float | None, cell_mode: str, engine: str, floating_density: str, wall_density: str,
-        boundary: str | None, restitution: str, device: str, no_progress: bool, strict: bool) -> None:
+        boundary: str | None, restitution: str, device: str, no_progress: bool, restart: bool,
+        checkpoint_every: str, strict: bool) -> None:
     """Generate the particles of CASE and run the SPH solver, writing VTU/PVD outputs and Run.csv."""
     from sphlink.case import load_case
-    from sphlink.run import Simulation
+    from sphlink.run import Simulation, parse_checkpoint_every
 
+    try:
+        parse_checkpoint_every(checkpoint_every)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc), param_hint="--checkpoint-every") from None
     c = load_case(case, dp=dp, strict=strict)
     out = outdir if outdir is not None else Path(f"{c.name}_out")
     bc = {} if boundary is None else dict(zip(("boundary", "slip_mode"), BOUNDARY_OPTIONS[boundary], strict=True))
-    sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, engine=engine,
-                     floating_density=floating_density, wall_density=wall_density, device=device,
-                     restitution=restitution, **bc)
+    if restart:
+        ctx = click.get_current_context()
+        given = {name for name in ("tout", "dp", "cell_mode", "engine", "floating_density", "wall_density",
+                                   "restitution", "device")
+                 if ctx.get_parameter_source(name) == click.core.ParameterSource.COMMANDLINE}
+        values = {"tout": tout, "dp": dp, "cell_mode": cell_mode, "floating_density": floating_density,
+                  "wall_density": wall_density, "restitution": restitution}
+        expect = {k: v for k, v in values.items() if k in given} | bc
+        sim = Simulation.restart(out, case, tmax=tmax, threads=threads,
+                                 engine=engine if "engine" in given else None,
+                                 device=device if "device" in given else None, checkpoint_every=checkpoint_every,
+                                 **expect)
+        where = f"restarted from {sim.restarted_from.name} at t={sim.solver.time:.6g} s (step {sim.solver.nstep})"
+    else:
+        sim = Simulation(c, out, tmax=tmax, tout=tout, threads=threads, cell_mode=cell_mode, engine=engine,
+                         floating_density=floating_density, wall_density=wall_density, device=device,
+                         restitution=restitution, checkpoint_every=checkpoint_every, **bc)
+        where = ""
     click.echo(f"{c.name}: {sim.particles.n} particles (fluid {sim.nfluid0}), h={sim.config.h:.6g} m, "
                f"cs0={sim.config.cs0:.6g} m/s, to t={sim.tmax:g} s, outputs every {sim.tout:g} s in {out}")
+    if where:
+        click.echo(where)
     for w in sim.warnings:
         click.echo(f"Warning: {w}")
     text = sim.configuration_text()
     if text:
         click.echo(text)
+    if sim.solver.time >= sim.tmax - 1e-12:
+        click.echo(f"the run is already at t={sim.solver.time:.6g} s >= tmax={sim.tmax:g} s: nothing to do "
+                   "(give a larger --tmax to run longer)")
+        sim.close()
+        return
     try:
         summary = sim.run(progress=not no_progress)
     except SimulationError:
@@ -204,6 +237,10 @@ def run(case: Path, outdir: Path | None, tmax: float | None, tout: float | None,
     click.echo(f"{state} at t={summary.time:.6g} s after {summary.steps} steps in {summary.wall_time:.1f} s "
                f"({summary.particle_steps_per_second:.3g} particle-steps/s), {summary.outputs} outputs, "
                f"{summary.particles_out} particles out")
+    if sim.last_checkpoint is not None:
+        click.echo(f"checkpoint: {sim.last_checkpoint}")
+        if summary.interrupted:
+            click.echo(f"continue with: sphlink run {case} -o {out} --restart")
 
 
 @cli.command()

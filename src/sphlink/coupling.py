@@ -35,6 +35,10 @@ from sphlink.sph.floating import body_index
 
 __all__ = ["FloatingCoupling", "CouplingContext"]
 
+#: Attributes of FloatingCoupling a checkpoint keeps (besides the engine's state).
+_COUPLING_STATE = ("fluid_force", "fluid_torque", "ext_force", "ext_torque", "body_acc", "body_alpha",
+                   "engine_time", "coupling_time")
+
 
 @dataclass
 class CouplingContext:
@@ -100,6 +104,37 @@ class FloatingCoupling:
         #: having the ``time`` [s] at the start of the stage and the completed ``nstep``
         self.recorder: Callable[..., None] | None = None
         self._scaled = [b.force_scale is not None for b in bodies]
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The coupling's loads, body accelerations and timers between steps, and its engine's state under
+        ``engine/`` (a checkpoint).
+
+        Raises:
+            TypeError: the engine has no ``state_dict`` (it cannot be checkpointed).
+        """
+        if self._trial is not None:
+            raise RuntimeError("a checkpoint is taken between steps, not inside one")
+        if not hasattr(self.engine, "state_dict"):
+            raise TypeError(f"the multibody engine {getattr(self.engine, 'name', type(self.engine).__name__)!r} "
+                            "has no state_dict(): its runs cannot be checkpointed")
+        d = {name: np.array(getattr(self, name)) for name in _COUPLING_STATE}
+        last = getattr(self, "last_loads", None)
+        if last is not None:
+            d["last_force"], d["last_torque"] = np.array(last.force), np.array(last.torque)
+        d.update({f"engine/{k}": np.asarray(v) for k, v in self.engine.state_dict().items()})
+        return d
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`state_dict` of a coupling of the same system (ValueError when it does not fit)."""
+        if d["fluid_force"].shape != self.fluid_force.shape:
+            raise ValueError(f"the checkpoint has {d['fluid_force'].shape[0]} floating bodies, this case {self.n}")
+        for name in _COUPLING_STATE:
+            v = d[name]
+            setattr(self, name, float(v) if v.ndim == 0 else np.array(v, float))
+        if "last_force" in d:
+            self.last_loads = BodyLoads(np.array(d["last_force"]), np.array(d["last_torque"]))
+        self._trial = None
+        self.engine.load_state_dict({k[len("engine/"):]: v for k, v in d.items() if k.startswith("engine/")})
 
     def body_of(self, mk: np.ndarray) -> np.ndarray:
         """Body index of each particle (−1 for particles of no body)."""

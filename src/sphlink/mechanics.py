@@ -77,3 +77,25 @@ class MechanicsSolver:
         self.last_dt = dt
         self.timers["other"] += _time.perf_counter() - t0
         return MechanicsStep(self.nstep, self.time, dt)
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """What the next step reads (a checkpoint): time, step count and the particles' positions and
+        velocities (the bodies' state is the coupling's)."""
+        st = self.state
+        return {"time": np.asarray(self.time), "nstep": np.asarray(self.nstep), "last_dt": np.asarray(self.last_dt),
+                "p/pos": st.pos.copy(), "p/vel": st.vel.copy(), "p/idp": st.idp.copy(),
+                "wall_ace": self.wall_ace.copy(),
+                "timers": np.array([self.timers[k] for k in ("neighbours", "interaction", "integration", "other")])}
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`state_dict` of the same case (ValueError when it does not fit)."""
+        st = self.state
+        if d["p/pos"].shape != st.pos.shape or not np.array_equal(d["p/idp"], st.idp):
+            raise ValueError(f"the checkpoint has {d['p/pos'].shape[0]} particles in another order, this case "
+                             f"{st.n}")
+        self.time, self.nstep, self.last_dt = float(d["time"]), int(d["nstep"]), float(d["last_dt"])
+        st.pos[:] = d["p/pos"]
+        st.vel[:] = d["p/vel"]
+        self.wall_ace[:] = d["wall_ace"]
+        self.timers = dict(zip(("neighbours", "interaction", "integration", "other"),
+                               (float(v) for v in d["timers"]), strict=True))

@@ -108,6 +108,23 @@ class ObjectMotion:
         self._carry = _Carry(np.zeros(3), 0.0)
         self._last_t = -math.inf
 
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The incremental evaluation's position in the chain of movements (a checkpoint)."""
+        return {"seg": np.array([-1 if self._seg is None else 0, 0 if self._seg is None else self._seg.id], np.int64),
+                "seg_start": np.asarray(float(self._seg_start)), "base": self._base.copy(),
+                "carry_vel": np.array(self._carry.vel, float), "carry_omega": np.asarray(float(self._carry.omega)),
+                "last_t": np.asarray(float(self._last_t))}
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        flag, sid = (int(v) for v in d["seg"])
+        if flag >= 0 and sid not in self.segments:
+            raise ValueError(f"the checkpoint's motion is at movement {sid}, which this case does not have")
+        self._seg = None if flag < 0 else self.segments[sid]
+        self._seg_start = float(d["seg_start"])
+        self._base = np.array(d["base"], float)
+        self._carry = _Carry(np.array(d["carry_vel"], float), float(d["carry_omega"]))
+        self._last_t = float(d["last_t"])
+
     def pose(self, t: float) -> np.ndarray:
         """4×4 transform from the initial positions to the positions at time ``t`` (s)."""
         if t < self._last_t:
@@ -149,6 +166,25 @@ class CaseMotion:
             self.items.append((case.mkconfig.mk_of_bound(obj.ref), chain))
         for ch in obj.children:
             self._collect(case, ch, chain)
+
+    def _objects(self) -> list[ObjectMotion]:
+        """Every ObjectMotion once (chains share their ancestors), in a fixed order."""
+        seen: dict[int, ObjectMotion] = {}
+        for _, chain in self.items:
+            for om in chain:
+                seen.setdefault(id(om), om)
+        return list(seen.values())
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The state of every motion object (a checkpoint)."""
+        return {f"{k}/{name}": v for k, om in enumerate(self._objects()) for name, v in om.state_dict().items()}
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        objs = self._objects()
+        if any(k.split("/", 1)[0] not in {str(i) for i in range(len(objs))} for k in d):
+            raise ValueError("the checkpoint has another number of motion objects")
+        for k, om in enumerate(objs):
+            om.load_state_dict({name[len(f"{k}/"):]: v for name, v in d.items() if name.startswith(f"{k}/")})
 
     @property
     def mks(self) -> list[int]:

@@ -229,6 +229,76 @@ _CSV_FIELDS = ["part", "time", "steps", "dt_min", "dt_mean", "particles", "parti
                "t_neighbours", "t_interaction", "t_integration", "t_other", "t_engine", "t_coupling", "t_output"]
 
 
+#: Default periodic checkpoint interval (``--checkpoint-every``): wall-clock minutes.
+DEFAULT_CHECKPOINT_EVERY = "10min"
+_CK_UNITS = {"s": "time", "out": "outputs", "outputs": "outputs", "min": "wall"}
+
+
+@dataclass(frozen=True)
+class CheckpointEvery:
+    """When a run writes its periodic checkpoints: every ``value`` simulated seconds (``kind="time"``),
+    outputs (``"outputs"``) or wall-clock minutes (``"wall"``); ``kind=None``: only at the end of the run and
+    when it is stopped (Ctrl-C, SIGTERM)."""
+
+    kind: str | None
+    value: float = 0.0
+
+
+def parse_checkpoint_every(text: str | None) -> CheckpointEvery:
+    """``"0.5s"`` (simulated seconds), ``"10out"`` (outputs), ``"30min"`` (wall-clock minutes), or ``None``,
+    ``"none"``, ``"0"`` (none besides the end of the run and a stop).
+
+    Raises:
+        ValueError: another form (the message lists the valid ones).
+    """
+    if text is None:
+        return CheckpointEvery(None)
+    import re
+
+    t = str(text).strip().lower()
+    if t in ("none", "0", "off", "end"):
+        return CheckpointEvery(None)
+    m = re.fullmatch(r"([0-9]*\.?[0-9]+(?:e[-+]?[0-9]+)?)\s*(s|out|outputs|min)", t)
+    if m is None or not float(m.group(1)) > 0:
+        raise ValueError(f"checkpoint interval {text!r} is not valid: give simulated seconds ('0.5s'), a number "
+                         "of outputs ('10out'), wall-clock minutes ('30min'), or 'none'")
+    kind = _CK_UNITS[m.group(2)]
+    value = float(m.group(1))
+    if kind == "outputs" and not value.is_integer():
+        raise ValueError(f"checkpoint interval {text!r}: the number of outputs must be a whole number")
+    return CheckpointEvery(kind, value)
+
+
+def _jsonable(v: Any) -> Any:
+    """``v`` as JSON values (enum members by name, tuples and arrays as lists)."""
+    import enum
+
+    if isinstance(v, dict):
+        return {str(k): _jsonable(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_jsonable(x) for x in v]
+    if isinstance(v, enum.Enum):
+        return v.name.lower()
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+def config_fingerprint(config: Any) -> dict[str, Any]:
+    """The solver configuration as plain JSON values (enums as numbers), to compare two runs' setups."""
+    import dataclasses
+    import enum
+
+    def plain(v: Any) -> Any:
+        if isinstance(v, enum.Enum):
+            return int(v.value)
+        if isinstance(v, (list, tuple, np.ndarray)):
+            return [plain(x) for x in v]
+        return v.item() if isinstance(v, np.generic) else v
+
+    return {f.name: plain(getattr(config, f.name)) for f in dataclasses.fields(config)}
+
+
 #: Values of ``Simulation(device=...)`` and ``sphlink run --device``.
 DEVICES = ("cpu", "gpu")
 
@@ -267,7 +337,8 @@ class Simulation:
     def __init__(self, case: Case | str | Path, outdir: str | Path | None = None, *, tmax: float | None = None,
                  tout: float | None = None, threads: int | None = None, dp: float | None = None,
                  engine: Any = None, callback: Any = None, device: str = "cpu", restitution: str = "exact",
-                 strict: bool = False, **overrides: Any) -> None:
+                 strict: bool = False, checkpoint_every: str | None = DEFAULT_CHECKPOINT_EVERY,
+                 **overrides: Any) -> None:
         from sphlink.sph.solver import ParticleState, Solver
 
         device = str(device).lower()
@@ -284,7 +355,14 @@ class Simulation:
 
             require_cuda()  # fail before generating the particles
 
+        self.checkpoint_every = parse_checkpoint_every(checkpoint_every)
         self.case = case if isinstance(case, Case) else load_case(case, dp=dp, strict=strict)
+        #: how the run was set up, kept in its checkpoints so that a restart rebuilds it the same way
+        self.options: dict[str, Any] = {
+            "file": str(Path(self.case.path).resolve()), "dp": float(self.case.definition.dp),
+            "engine": engine if engine is None or isinstance(engine, str) else None,
+            "engine_object": type(engine).__name__ if engine is not None and not isinstance(engine, str) else None,
+            "restitution": restitution, "device": device, "overrides": _jsonable(overrides)}
         self.warnings: list[str] = list(self.case.warnings)
         if self.case.parameters["RigidAlgorithm"] == 2:
             self.warnings.append(f"{self.case.path}:{self.case.parameters.lines.get('RigidAlgorithm')}: <parameter>: "
@@ -361,6 +439,13 @@ class Simulation:
         self._next_out = self.tout  # simulated time of the next scheduled output [s]
         self._dts: list[float] = []  # dt of the steps since the last output [s]
         self._wall0 = 0.0
+        self.options.update(tmax=self.tmax, tout=self.tout)
+        self._particles_digest: str | None = None
+        self.last_checkpoint: Path | None = None  #: the last checkpoint this run wrote
+        self._ck_next_time = math.inf  # schedule of the periodic checkpoints (set at the start)
+        self._ck_wall = 0.0
+        self._ck_step = -1
+        self.restarted_from: Path | None = None
 
     def _wave_motion(self):
         """The case's motion with its wave paddles (:class:`~sphlink.waves.provider.WaveMotion`), or None."""
@@ -410,12 +495,15 @@ class Simulation:
             "t_coupling": self.coupling.coupling_time if self.coupling is not None else 0.0,
             "t_output": self.t_output})
         if self.outdir is not None:
-            buf = io.StringIO()
-            w = csv.DictWriter(buf, fieldnames=_CSV_FIELDS, lineterminator="\n")
-            w.writeheader()
-            for row in self._rows:
-                w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
-            write_text_atomic(self.outdir / "Run.csv", buf.getvalue())
+            self._write_run_csv()
+
+    def _write_run_csv(self) -> None:
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=_CSV_FIELDS, lineterminator="\n")
+        w.writeheader()
+        for row in self._rows:
+            w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
+        write_text_atomic(self.outdir / "Run.csv", buf.getvalue())
 
     @property
     def bodies(self):
@@ -441,18 +529,21 @@ class Simulation:
         self._body_rows.append(row)
         if self.outdir is None:
             return
-        buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=list(self._body_rows[0]), lineterminator="\n")
-        w.writeheader()
-        for r in self._body_rows:
-            w.writerow({k: f"{v:.12g}" for k, v in r.items()})
-        write_text_atomic(self.outdir / "floatings.csv", buf.getvalue())
+        self._write_floatings_csv()
         name = f"bodies/Bodies_{part:04d}.vtu"
         write_particles_vtu(self.outdir / name, st.center, {
             "vel": st.vel, "omega": st.omega, "fluidforce": cp.fluid_force, "fluidtorque": cp.fluid_torque,
             "mkbound": np.array([b.mkbound for b in cp.system.floating], dtype=np.int32)})
         self._pvd_bodies.append((t, name))
         write_pvd(self.outdir / f"{self.case.name}_bodies.pvd", self._pvd_bodies)
+
+    def _write_floatings_csv(self) -> None:
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=list(self._body_rows[0]), lineterminator="\n")
+        w.writeheader()
+        for r in self._body_rows:
+            w.writerow({k: f"{v:.12g}" for k, v in r.items()})
+        write_text_atomic(self.outdir / "floatings.csv", buf.getvalue())
 
     def configuration_text(self) -> str:
         """The multibody configuration: the engine's summary and, for ``<chrono>`` cases, DualSPHysics' console
@@ -469,8 +560,9 @@ class Simulation:
                                                       getattr(eng, "name", "?"), getattr(eng, "version", "?"))
         return text
 
-    def _chrono_setup(self) -> None:
-        """``<chrono>`` outputs: CSV recorder, ``CfgChrono_Scheme.vtk``, console configuration block."""
+    def _chrono_setup(self, resume: dict[str, np.ndarray] | None = None) -> None:
+        """``<chrono>`` outputs: CSV recorder, ``CfgChrono_Scheme.vtk``, console configuration block (``resume``:
+        a checkpoint's state of the CSV recorder, whose files are cut back to it and continued)."""
         chrono = getattr(self.case, "chrono", None)
         if chrono is None or self.coupling is None:
             return
@@ -480,7 +572,7 @@ class Simulation:
         from sphlink.io.chrono_csv import ChronoOutputs
         from sphlink.io.chrono_vtk import write_chrono_scheme
 
-        self.chrono_outputs = ChronoOutputs(self.outdir, self.system, chrono, eng)
+        self.chrono_outputs = ChronoOutputs(self.outdir, self.system, chrono, eng, resume=resume or None)
         if self.chrono_outputs.enabled:
             self.coupling.recorder = self.chrono_outputs
         centers = {b.name: b.center for b in self.system.bodies}
@@ -518,9 +610,208 @@ class Simulation:
                 "massbound": c.massbound, "tmax": self.tmax, "tout": self.tout, "particles": self.particles.n}
         write_text_atomic(self.outdir / "run_info.json", json.dumps(info, indent=2))
 
+    # ------------------------------------------------------------------ checkpoints
+    def _digest_particles(self) -> str:
+        """SHA-256 of the generated particles (positions, velocities, densities, kinds, mk, ids)."""
+        if self._particles_digest is None:
+            import hashlib
+
+            h = hashlib.sha256()
+            p = self.particles
+            for a in (p.pos, p.vel, p.rho, p.ptype, p.mk, p.idp):
+                h.update(np.ascontiguousarray(a).tobytes())
+            self._particles_digest = h.hexdigest()
+        return self._particles_digest
+
+    def _case_digest(self) -> str:
+        import hashlib
+
+        try:
+            return hashlib.sha256(Path(self.case.path).read_bytes()).hexdigest()
+        except OSError:
+            return ""
+
+    def _checkpointed_now(self) -> bool:
+        return self.last_checkpoint is not None and self._ck_step == self.solver.nstep
+
+    def checkpoint(self) -> Path:
+        """Write a checkpoint of the run as it stands (between steps) into ``outdir/restart`` and return its
+        path; :meth:`restart` continues from it. The run also writes one at its end, when it is stopped (Ctrl-C,
+        SIGTERM) and on the ``checkpoint_every`` schedule; the newest two are kept.
+
+        Raises:
+            RuntimeError: the Simulation has no ``outdir``.
+            TypeError: the multibody engine cannot be checkpointed.
+        """
+        if self.outdir is None:
+            raise RuntimeError("a Simulation without outdir writes no checkpoint")
+        import datetime
+
+        from sphlink import __version__
+        from sphlink.io.checkpoint import prefixed, write_checkpoint
+
+        t0 = time.perf_counter()
+        self._start()
+        arrays = prefixed("solver", self.solver.state_dict())
+        if self.coupling is not None:
+            arrays.update(prefixed("coupling", self.coupling.state_dict()))
+        if self.motion is not None and hasattr(self.motion, "state_dict"):
+            arrays.update(prefixed("motion", self.motion.state_dict()))
+        if self.chrono_outputs is not None:
+            arrays.update(prefixed("chrono_outputs", self.chrono_outputs.state_dict()))
+        meta = {"sphlink": __version__, "case": self.case.name, "case_sha256": self._case_digest(),
+                "particles_sha256": self._digest_particles(), "config": config_fingerprint(self.config),
+                "options": self.options, "time": self.solver.time, "nstep": self.solver.nstep,
+                "written": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+                "run": {"part": self._part, "next_out": self._next_out, "dts": self._dts, "rows": self._rows,
+                        "pvd": self._pvd, "pvd_bodies": self._pvd_bodies, "body_rows": self._body_rows,
+                        "t_output": self.t_output, "wall": time.perf_counter() - self._wall0}}
+        self.last_checkpoint = write_checkpoint(self.outdir, self.solver.nstep, meta, arrays)
+        self._ck_step = self.solver.nstep
+        self._ck_wall = time.perf_counter()
+        self.t_output += time.perf_counter() - t0
+        return self.last_checkpoint
+
+    @classmethod
+    def restart(cls, outdir: str | Path, case: Case | str | Path | None = None, *, tmax: float | None = None,
+                threads: int | None = None, engine: Any = None, callback: Any = None, device: str | None = None,
+                checkpoint_every: str | None = DEFAULT_CHECKPOINT_EVERY, **expect: Any) -> Simulation:
+        """Continue the run in ``outdir`` from its newest usable checkpoint (bit for bit: the particles, bodies,
+        outputs and CSV files come out as those of a run that was never stopped).
+
+        The run is rebuilt with the options it was started with (kept in the checkpoint): the case file (or
+        ``case``), dp, output interval, engine, restitution and solver overrides. ``tmax`` (default: the
+        stopped run's) may be larger, to run longer. ``expect``: options the caller wants (``tout``, ``dp``,
+        ``engine``, ``restitution`` or SphConfig overrides such as ``floating_density``); one that differs from
+        the checkpointed run's is refused. A callback or an engine object must be passed again.
+
+        The run's output files are cut back to the checkpoint: ``Run.csv``, ``floatings.csv`` and the PVD
+        indexes rewritten from it, the Chrono CSVs truncated to their length then, later numbered VTU/VTK
+        files deleted.
+
+        Raises:
+            CheckpointError: no usable checkpoint (a corrupt or truncated newest one is skipped with a
+                warning in :attr:`warnings`), or one of another case, configuration or sphlink version.
+        """
+        from sphlink.io.checkpoint import CheckpointError, newest_checkpoint
+
+        ck = newest_checkpoint(outdir)
+        opts = ck.meta.get("options", {})
+        where = str(ck.path)
+        if not {"file", "dp", "tout", "tmax", "overrides"} <= set(opts):
+            raise CheckpointError("the checkpoint has no run options", file=where)
+        overrides = dict(opts["overrides"])
+        for key, value in expect.items():
+            if key in ("tout", "dp"):
+                if value is not None and not math.isclose(float(value), float(opts[key]), rel_tol=1e-12):
+                    raise CheckpointError(f"the run was started with {key}={opts[key]:g}, not {float(value):g}; "
+                                          "a restart continues it with its own options", file=where)
+            elif key in ("restitution",):
+                if value is not None and value != opts[key]:
+                    raise CheckpointError(f"the run was started with {key}={opts[key]!r}, not {value!r}; a restart "
+                                          "continues it with its own options", file=where)
+            else:
+                overrides[key] = value  # compared through the solver configuration it gives
+        if engine is None:
+            if opts.get("engine_object"):
+                raise CheckpointError(f"the run used the engine object {opts['engine_object']}: pass engine=... "
+                                      "to restart it", file=where)
+            engine = opts.get("engine")
+        elif isinstance(engine, str) and opts.get("engine") not in (None, engine):
+            raise CheckpointError(f"the run was started with engine={opts['engine']!r}, not {engine!r}; a restart "
+                                  "continues it with its own options", file=where)
+        if case is None:
+            case = opts["file"]
+        if not isinstance(case, Case):
+            case = load_case(case, dp=float(opts["dp"]))
+        sim = cls(case, outdir, tmax=float(opts["tmax"]) if tmax is None else tmax, tout=float(opts["tout"]),
+                  threads=threads, engine=engine, callback=callback,
+                  device=opts.get("device", "cpu") if device is None else device,
+                  restitution=opts.get("restitution", "exact"), checkpoint_every=checkpoint_every, **overrides)
+        sim._resume_from(ck)
+        return sim
+
+    def _resume_from(self, ck: Any) -> None:
+        """Load a checkpoint into this freshly built Simulation and cut the output files back to it."""
+        from sphlink import __version__
+        from sphlink.io.checkpoint import CheckpointError, subtree
+
+        meta = ck.meta
+        where = str(ck.path)
+        if meta.get("sphlink") != __version__:
+            raise CheckpointError(f"the checkpoint was written by sphlink {meta.get('sphlink')}, this is sphlink "
+                                  f"{__version__}: restart it with that version", file=where)
+        old_file = meta.get("options", {}).get("file")
+        if meta.get("case_sha256") != self._case_digest():
+            raise CheckpointError(f"the checkpoint is of case {meta.get('case')!r} ({old_file}); {self.case.path} "
+                                  "is another case or has changed since (a restart continues the same case; to run "
+                                  "longer give a larger tmax / --tmax)", file=where)
+        if meta.get("particles_sha256") != self._digest_particles():
+            raise CheckpointError(f"{self.case.path} generates other particles than the checkpointed run (another dp, "
+                                  "or changed geometry files)", file=where)
+        cfg, old = config_fingerprint(self.config), meta.get("config", {})
+        diff = [k for k in sorted(set(cfg) | set(old)) if cfg.get(k) != old.get(k)]
+        if diff:
+            raise CheckpointError("the solver configuration differs from the checkpointed run's: "
+                                  + ", ".join(f"{k}={old.get(k)!r} then, {cfg.get(k)!r} now" for k in diff)
+                                  + " (a restart continues the run with its own options)", file=where)
+        if meta.get("options", {}).get("device") != self.device:
+            self.warnings.append(f"{where}: the run was on the {meta['options'].get('device')}, it goes on on the "
+                                 f"{self.device}: the results continue, but not bit for bit as on one device")
+        arrays = ck.arrays
+        try:
+            with numba_threads(self.threads):
+                self.solver.load_state_dict(subtree(arrays, "solver"))
+            if self.coupling is not None:
+                self.coupling.load_state_dict(subtree(arrays, "coupling"))
+            if self.motion is not None and hasattr(self.motion, "load_state_dict"):
+                self.motion.load_state_dict(subtree(arrays, "motion"))
+        except (ValueError, KeyError, TypeError, IndexError) as exc:
+            raise CheckpointError(f"the checkpoint does not fit this case: {exc}", file=where) from None
+        run = meta["run"]
+        self._part = int(run["part"])
+        self._next_out = float(run["next_out"])
+        self._dts = [float(v) for v in run["dts"]]
+        self._rows = [dict(r) for r in run["rows"]]
+        self._pvd = [(float(t), str(n)) for t, n in run["pvd"]]
+        self._pvd_bodies = [(float(t), str(n)) for t, n in run["pvd_bodies"]]
+        self._body_rows = [{k: float(v) for k, v in r.items()} for r in run["body_rows"]]
+        self.t_output = float(run["t_output"])
+        self.warnings.extend(ck.warnings)
+        self.restarted_from = ck.path  #: the checkpoint this run continues (None: a new run)
+        self._started = True
+        self._wall0 = time.perf_counter() - float(run["wall"])
+        self.last_checkpoint, self._ck_step = ck.path, self.solver.nstep
+        self._schedule_checkpoints()
+        if self.outdir is not None:
+            self._resume_outputs(subtree(arrays, "chrono_outputs"))
+
+    def _resume_outputs(self, chrono_state: dict[str, np.ndarray]) -> None:
+        """The output folder as it was at the checkpoint: tables and indexes rewritten, appended CSVs cut back,
+        later numbered files removed; the files written once at the start written again."""
+        import re
+
+        out = self.outdir
+        self.write_info()
+        if self.waves is not None:
+            self.waves.write_initial(out, self.tmax, self.tout)
+        self._chrono_setup(resume=chrono_state)
+        self._write_run_csv()
+        write_pvd(out / f"{self.case.name}.pvd", self._pvd)
+        if self.coupling is not None and self._body_rows:
+            self._write_floatings_csv()
+            write_pvd(out / f"{self.case.name}_bodies.pvd", self._pvd_bodies)
+        for folder, prefix in (("particles", "Part_"), ("bodies", "Bodies_"), ("SpringVtk", "Chrono_Springs_")):
+            pat = re.compile(rf"^{prefix}(\d+)\.(vtu|vtk)$")
+            d = out / folder
+            for f in d.iterdir() if d.is_dir() else ():
+                m = pat.match(f.name)
+                if m and int(m.group(1)) > self._part:
+                    f.unlink()
+
     # ------------------------------------------------------------------ loop
-    def _on_sigint(self, signum: int, frame: Any) -> None:  # noqa: ARG002 - signal handler signature
-        if self._stop:  # second Ctrl-C: stop now
+    def _on_signal(self, signum: int, frame: Any) -> None:  # noqa: ARG002 - signal handler signature
+        if self._stop and signum == signal.SIGINT:  # second Ctrl-C: stop now
             raise KeyboardInterrupt
         self._stop = True
 
@@ -539,6 +830,30 @@ class Simulation:
                 self.waves.write_initial(self.outdir, self.tmax, self.tout)
         self._chrono_setup()
         self.write_output(0, (math.nan, math.nan), self._wall0)
+        self._schedule_checkpoints()
+
+    def _schedule_checkpoints(self) -> None:
+        """Start the periodic checkpoint schedule from the current time."""
+        ce = self.checkpoint_every
+        t = self.solver.time
+        self._ck_next_time = ce.value * (math.floor(t / ce.value + 1e-9) + 1) if ce.kind == "time" else math.inf
+        self._ck_wall = time.perf_counter()
+
+    def _periodic_checkpoint(self, output: bool) -> None:
+        """The checkpoint ``checkpoint_every`` asks for after this step (``output``: one was just written)."""
+        ce = self.checkpoint_every
+        if self.outdir is None or ce.kind is None:
+            return
+        if ce.kind == "outputs":
+            due = output and self._part % int(ce.value) == 0
+        elif ce.kind == "time":
+            due = self.solver.time >= self._ck_next_time - 1e-12
+            while self._ck_next_time <= self.solver.time + 1e-12:
+                self._ck_next_time += ce.value
+        else:
+            due = time.perf_counter() - self._ck_wall >= 60.0 * ce.value
+        if due:
+            self.checkpoint()
 
     def _advance(self):
         """One solver step, then the PartsOutMax check and the output that falls due."""
@@ -548,10 +863,12 @@ class Simulation:
             raise SimulationError(
                 f"step {self.solver.nstep}, t={self.solver.time:.6g} s: {self.solver.nout} fluid particles "
                 f"excluded, more than PartsOutMax={self.parts_out_max:g} of the {self.nfluid0} initial")
-        if self.solver.time >= self._next_out - 1e-12:
+        output = self.solver.time >= self._next_out - 1e-12
+        if output:
             self._output_now()
             while self._next_out <= self.solver.time + 1e-12:
                 self._next_out += self.tout
+        self._periodic_checkpoint(output)
         return info
 
     def _output_now(self) -> None:
@@ -594,11 +911,12 @@ class Simulation:
             bar = tqdm(total=t_end, initial=self.solver.time, unit="s", desc=self.case.name, file=sys.stderr,
                        leave=True, bar_format="{desc}: {percentage:3.0f}%|{bar}| t={n:.4f}/{total:.4g} s "
                                               "[{elapsed}<{remaining}{postfix}]")
-        old = None
+        old: dict[int, Any] = {}
         try:
-            old = signal.signal(signal.SIGINT, self._on_sigint)
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                old[sig] = signal.signal(sig, self._on_signal)
         except ValueError:  # not in the main thread
-            old = None
+            pass
         interrupted = failed = False
         steps0, wall_run0 = self.solver.nstep, time.perf_counter()
         try:
@@ -612,18 +930,23 @@ class Simulation:
                         bar.set_postfix_str(f"{rate:.0f} steps/s, dt={info.dt:.3g}")
             if self._stop:
                 interrupted = True
-                if self._dts:
+                if self.outdir is None and self._dts:  # (with an outdir the checkpoint keeps the state)
                     self._output_now()
         except BaseException:
             failed = True
             raise
         finally:
-            if interrupted or failed or self.solver.time >= self.tmax - 1e-12:
-                self._close_outputs()
-            if bar is not None:
-                bar.close()
-            if old is not None:
-                signal.signal(signal.SIGINT, old)
+            ended = interrupted or failed or self.solver.time >= self.tmax - 1e-12
+            try:
+                if ended and not failed and self.outdir is not None and not self._checkpointed_now():
+                    self.checkpoint()
+            finally:
+                if ended:
+                    self._close_outputs()
+                if bar is not None:
+                    bar.close()
+                for sig, handler in old.items():
+                    signal.signal(sig, handler)
         return self.summary(interrupted)
 
     def summary(self, interrupted: bool = False) -> RunSummary:

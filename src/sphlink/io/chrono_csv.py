@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from sphlink.io.checkpoint import CheckpointError
 from sphlink.rotations import quat_to_matrix
 
 __all__ = ["ChronoOutputs", "EXCHANGE_HEADER"]
@@ -50,15 +51,32 @@ def _num(v: float) -> str:
 
 
 class _AppendFile:
-    """A text file written line by line, each line with one ``os.write`` (O_APPEND)."""
+    """A text file written line by line, each line with one ``os.write`` (O_APPEND).
 
-    def __init__(self, path: Path, header: str) -> None:
+    ``resume_size``: continue a file a checkpoint left (a restart): cut it back to that many bytes and append,
+    without writing the header again.
+    """
+
+    def __init__(self, path: Path, header: str, resume_size: int | None = None) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
-        self.fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_APPEND, 0o644)
-        self.write(header)
+        self.path = path
+        if resume_size is None:
+            self.fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_APPEND, 0o644)
+            self.write(header)
+            return
+        size = path.stat().st_size if path.exists() else -1
+        if size < resume_size:
+            raise CheckpointError(f"the run's file is shorter ({max(size, 0)} bytes) than when the checkpoint was "
+                                  f"written ({resume_size} bytes): it cannot be continued", file=str(path))
+        self.fd = os.open(path, os.O_WRONLY | os.O_APPEND)
+        os.ftruncate(self.fd, resume_size)
 
     def write(self, line: str) -> None:
         os.write(self.fd, (line + "\n").encode())
+
+    def size(self) -> int:
+        """Bytes written so far."""
+        return os.fstat(self.fd).st_size
 
     def close(self) -> None:
         os.close(self.fd)
@@ -92,7 +110,8 @@ def engine_link_names(chrono: Any) -> list[str]:
 class ChronoOutputs:
     """Recorder of the coupling (``FloatingCoupling.recorder``) that writes the three CSV kinds."""
 
-    def __init__(self, outdir: str | Path, system: Any, chrono: Any, engine: Any) -> None:
+    def __init__(self, outdir: str | Path, system: Any, chrono: Any, engine: Any,
+                 resume: dict[str, np.ndarray] | None = None) -> None:
         self.system = system
         self.chrono = chrono
         self.engine = engine
@@ -105,21 +124,24 @@ class ChronoOutputs:
             return
         out = Path(outdir)
         system.write_collision_vtk(out / "chrono_objs" / "CollisionGeometry.vtk")  # if it has contact geometry
+        if resume is not None:  # a restart: the schedule and the files' lengths at the checkpoint
+            self.next_time, self.last_time_ok = float(resume["next_time"]), float(resume["last_time_ok"])
+        sizes = {} if resume is None else {k[len("size/"):]: int(v) for k, v in resume.items() if k.startswith("size/")}
         floating = system.floating
         self._float_index = {b.name: i for i, b in enumerate(floating)}
         self.inertia0 = [np.asarray(b.inertia, float) for b in floating]
         self.mass = np.array([b.mass for b in floating])
         for b in floating:
             self._files[f"x{b.mkbound}"] = _AppendFile(out / f"ChronoExchange_mkbound_{b.mkbound}.csv",
-                                                       EXCHANGE_HEADER)
+                                                       EXCHANGE_HEADER, sizes.get(f"x{b.mkbound}"))
         self.body_names = engine_body_names(chrono)
         self.link_names = engine_link_names(chrono)
         head = "Time;" + "".join(f"Body_{n}_{_BODY_COLS[0]};" + "".join(f"{c};" for c in _BODY_COLS[1:])
                                  for n in self.body_names)
-        self._files["bodies"] = _AppendFile(out / "ChronoBody_forces.csv", head)
+        self._files["bodies"] = _AppendFile(out / "ChronoBody_forces.csv", head, sizes.get("bodies"))
         head = "Time;" + "".join(f"Link_{n}_{_LINK_COLS[0]};" + "".join(f"{c};" for c in _LINK_COLS[1:])
                                  for n in self.link_names)
-        self._files["links"] = _AppendFile(out / "ChronoLink_forces.csv", head)
+        self._files["links"] = _AppendFile(out / "ChronoLink_forces.csv", head, sizes.get("links"))
         self._link_index = {lk.name: k for k, lk in enumerate(system.links)}
 
     def _due(self, t: float, predictor: bool) -> bool:
@@ -174,6 +196,12 @@ class ChronoOutputs:
                 vals[3:] = rep["link_torque"][k]
             row.extend(_num(v) for v in vals)
         self._files["links"].write(";".join(row) + ";")
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The row schedule and each file's length (a checkpoint; ``resume=`` continues from it)."""
+        d = {"next_time": np.asarray(self.next_time), "last_time_ok": np.asarray(self.last_time_ok)}
+        d.update({f"size/{k}": np.asarray(f.size(), np.int64) for k, f in self._files.items()})
+        return d
 
     def close(self) -> None:
         for f in self._files.values():

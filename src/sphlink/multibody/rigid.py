@@ -110,6 +110,20 @@ class RigidEngine:
     def report(self) -> dict[str, np.ndarray]:
         return {k: v.copy() for k, v in self._report.items()}
 
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The committed body states, the pause flag and the last report (a checkpoint)."""
+        s = self._state
+        out = {"center": s.center, "quat": s.quat, "vel": s.vel, "omega": s.omega, "paused": self._paused}
+        out.update({f"report/{k}": v for k, v in self._report.items()})
+        return {k: np.array(v) for k, v in out.items()}
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        if d["center"].shape != self._state.center.shape:
+            raise ValueError("the checkpoint has another number of bodies")
+        self._state = BodyStates(*(np.array(d[k]) for k in ("center", "quat", "vel", "omega")))
+        self._paused = bool(d["paused"])
+        self._report = {k[len("report/"):]: np.array(v) for k, v in d.items() if k.startswith("report/")}
+
     def summary(self) -> str:
         assert self.system is not None
         lines = [f"Multibody engine: {self.name} v{self.version} (free rigid bodies, Newton–Euler)",

@@ -57,6 +57,18 @@ class CellGrid:
         hi = lo + np.asarray(self.shape) * self.cell_size
         return bool(np.all(pos_min >= lo) and np.all(pos_max < hi))
 
+    def to_arrays(self) -> dict[str, np.ndarray]:
+        """The grid as arrays (a checkpoint), exactly: :meth:`from_arrays` gives it back."""
+        return {"grid_origin": np.array(self.origin, np.float64), "grid_cell": np.array(self.cell_size, np.float64),
+                "grid_shape": np.array([*self.shape, self.search_range], np.int64)}
+
+    @classmethod
+    def from_arrays(cls, d: dict[str, np.ndarray]) -> CellGrid:
+        """The grid :meth:`to_arrays` wrote."""
+        o, s = d["grid_origin"], d["grid_shape"]
+        return cls(origin=(float(o[0]), float(o[1]), float(o[2])), cell_size=float(d["grid_cell"]),
+                   shape=(int(s[0]), int(s[1]), int(s[2])), search_range=int(s[3]))
+
 
 def make_grid(pos_min: np.ndarray, pos_max: np.ndarray, anchor: np.ndarray, cell_size: float,
               search_range: int, margin: int = GRID_MARGIN_CELLS) -> CellGrid:
@@ -260,6 +272,17 @@ class CellList:
         self.nb = nb
         self.n = n
         return perm[:n]
+
+    def set_grid(self, grid: CellGrid) -> None:
+        """Use ``grid`` from the next :meth:`divide` on (a restart: the cells of a particle depend on the grid's
+        origin to round-off, so a continued run must keep the grid it had)."""
+        if grid.search_range != self.search_range or grid.cell_size != self.cell_size:
+            raise ValueError(f"grid of cell {grid.cell_size:g} m / range {grid.search_range}, expected "
+                             f"{self.cell_size:g} m / {self.search_range}")
+        self.grid = grid
+        self.begin_b = np.zeros(grid.ncells + 1, np.int64)
+        self.begin_f = np.zeros(grid.ncells + 1, np.int64)
+        self.nb = -1  # re-sort the boundary part
 
     def neighbour_counts(self, pos: np.ndarray, radius: float) -> np.ndarray:
         """Number of neighbours with ``0 < r <= radius`` of each sorted particle, (n,) int64."""

@@ -42,7 +42,10 @@ Backend protocol (methods a subclass implements; arrays stay where the backend k
   start-of-step boundary velocities (Symplectic) instead of the current ones, for their acceleration;
 * ``_divide(sort_bound, symplectic_pre, t_record)``: remove excluded fluid, sort by cell, permute;
 * ``_lap(timer, t0)``: add the seconds since ``t0`` to ``timers[timer]`` (the GPU synchronises first);
-* ``_particle_counts() -> (n, n_fluid)`` and the ``state`` attribute or property.
+* ``_particle_counts() -> (n, n_fluid)`` and the ``state`` attribute or property;
+* ``_backend_state() -> dict`` and ``_load_backend_state(d)``: checkpoints (:meth:`StepSequence.state_dict`):
+  the particle arrays in their order as ``p/<ParticleState field>``, the per-particle ``wall_ace`` and the cell
+  grid; loading re-sorts with the saved grid (the identity permutation), so the next step is the same.
 
 Floating bodies: ``floating_update`` is either a *body coupling* (an object with ``advance_bodies``, ``body_of``,
 ``r0``, ``first_id``, ``n``, ``body_acc``, ``body_alpha``, ``engine_time`` and ``coupling_time``, i.e.
@@ -96,6 +99,11 @@ TIMER_KEYS = (
 #: Particle arrays and the dtypes the kernels are compiled for.
 PARTICLE_DTYPES = (("pos", np.float64), ("vel", np.float32), ("rho", np.float32), ("ptype", np.uint8),
                     ("mk", np.int32), ("idp", np.uint32), ("mass", np.float32))
+
+#: Scalars of the step sequence a checkpoint keeps (StepSequence.state_dict), with their types.
+_COUNTERS = (("time", float), ("nstep", int), ("n_out_pos", int), ("n_out_rho", int), ("n_out_move", int),
+             ("n_dt_adjusted", int), ("_dtmin_warn", int), ("_verlet_step", int), ("dt_pre", float),
+             ("last_dt", float))
 
 #: Integrator arrays a state may bring (a restart) with their trailing shapes.
 _INTEGRATOR_FIELDS = (("vel_m1", (3,)), ("rho_m1", ()), ("tau", (6,)))
@@ -336,6 +344,67 @@ class StepSequence:
         """Number of fixed and moving boundary particles (they occupy ``[0, n_bound)``)."""
         return self.nb
 
+    # ------------------------------------------------------------------ checkpoints
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """Everything the next step reads, as named arrays (a checkpoint; between steps only): time, step count,
+        the dt state (Verlet counter, Symplectic next dt), exclusion counts and records, timers, and the
+        backend's particle arrays in their current order with its cell grid. :meth:`load_state_dict` on a
+        solver built for the same case and configuration continues the run bit for bit."""
+        d: dict[str, np.ndarray] = {name: np.asarray(getattr(self, name)) for name, _ in _COUNTERS}
+        r = self._red
+        d["reductions"] = np.array([r.vel_max, r.ace_max, r.visc_dt_max, float(r.dt_adjusted)])
+        d["timers"] = np.array([self.timers.get(k, 0.0) for k in TIMER_KEYS])
+        ex = self.excluded
+        d["excluded_step"] = np.array([e.step for e in ex], np.int64)
+        d["excluded_time"] = np.array([e.time for e in ex], np.float64)
+        d["excluded_count"] = np.array([e.idp.shape[0] for e in ex], np.int64)
+        for name, dtype, tail in (("idp", np.uint32, ()), ("pos", np.float64, (3,)), ("vel", np.float32, (3,)),
+                                  ("rho", np.float32, ()), ("reason", np.uint8, ())):
+            parts = [np.asarray(getattr(e, name), dtype) for e in ex]
+            d[f"excluded_{name}"] = np.concatenate(parts) if parts else np.zeros((0, *tail), dtype)
+        d.update(self._backend_state())
+        return d
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`state_dict` of a solver of the same case and configuration.
+
+        Raises:
+            ValueError: the arrays do not fit this solver (other particle count, kinds or fields).
+        """
+        missing = [name for name, _ in _COUNTERS if name not in d]
+        if missing:
+            raise ValueError(f"solver state lacks {', '.join(missing)}")
+        for name, kind in _COUNTERS:
+            setattr(self, name, kind(d[name]))
+        red = np.asarray(d["reductions"], np.float64)
+        self._red = Reductions(float(red[0]), float(red[1]), float(red[2]), bool(red[3]))
+        self.timers = dict(zip(TIMER_KEYS, (float(v) for v in d["timers"]), strict=True))
+        self.excluded = []
+        start = 0
+        for step, t, k in zip(d["excluded_step"], d["excluded_time"], d["excluded_count"], strict=True):
+            sl = slice(start, start + int(k))
+            start += int(k)
+            self.excluded.append(ExcludedParticles(
+                step=int(step), time=float(t), idp=d["excluded_idp"][sl].copy(), pos=d["excluded_pos"][sl].copy(),
+                vel=d["excluded_vel"][sl].copy(), rho=d["excluded_rho"][sl].copy(),
+                reason=d["excluded_reason"][sl].copy()))
+        self._load_backend_state(d)
+
+    def _check_restored(self, arrays: dict[str, np.ndarray], capacity: int) -> int:
+        """Check a checkpoint's particle arrays (``p/<field>``) against this solver; return their count."""
+        if "p/pos" not in arrays:
+            raise ValueError("solver state has no particle arrays")
+        n = int(arrays["p/pos"].shape[0])
+        if n > capacity:
+            raise ValueError(f"the checkpoint has {n} particles, this case {capacity}")
+        for name, _ in PARTICLE_DTYPES:
+            if f"p/{name}" not in arrays or arrays[f"p/{name}"].shape[0] != n:
+                raise ValueError(f"solver state: particle array {name!r} missing or of the wrong length")
+        nb = int(np.count_nonzero(arrays["p/ptype"] <= ParticleKind.MOVING))
+        if nb != self.nb or np.any(arrays["p/ptype"][:nb] > ParticleKind.MOVING):
+            raise ValueError(f"the checkpoint has {nb} fixed/moving boundary particles, this case {self.nb}")
+        return n
+
     # ------------------------------------------------------------------ the two sequences
     def _transforms(self, dt: float) -> list | None:
         return self.motion.transforms(self.time, dt) if self.motion is not None else None
@@ -467,6 +536,12 @@ class StepSequence:
 
     # ------------------------------------------------------------------ backend protocol
     def _setup_arrays(self, state: ParticleState) -> None:
+        raise NotImplementedError
+
+    def _backend_state(self) -> dict[str, np.ndarray]:
+        raise NotImplementedError
+
+    def _load_backend_state(self, d: dict[str, np.ndarray]) -> None:
         raise NotImplementedError
 
     def interact(self, mdbc: bool = True) -> None:

@@ -27,7 +27,7 @@ from numba import prange
 from sphlink.errors import SimulationError
 from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
 from sphlink.sph.boundary import extrapolate_boundary_density, extrapolated_particles
-from sphlink.sph.cells import CellList, permute_1d, permute_2d
+from sphlink.sph.cells import CellGrid, CellList, permute_1d, permute_2d
 from sphlink.sph.config import ParticleKind, ShiftingMode, SphConfig, floating_mode
 from sphlink.sph.floating import body_force_sums, place_bodies
 from sphlink.sph.integrators import (
@@ -209,6 +209,34 @@ class Solver(StepSequence):
         st = self.state
         return st.n, int(np.count_nonzero(st.ptype == ParticleKind.FLUID))
 
+
+    # ------------------------------------------------------------------ checkpoints
+    def _backend_state(self) -> dict[str, np.ndarray]:
+        st = self.state
+        d = {f"p/{name}": getattr(st, name).copy() for name, _ in _STATE_DTYPES if getattr(st, name) is not None}
+        d["wall_ace"] = self.wall_ace[:st.n].copy()
+        d.update(self._cells.grid.to_arrays())
+        return d
+
+    def _load_backend_state(self, d: dict[str, np.ndarray]) -> None:
+        n = self._check_restored(d, self._capacity)
+        st = self.state
+        for name, dtype in _STATE_DTYPES:
+            key = f"p/{name}"
+            if (key in d) != (getattr(st, name) is not None):
+                raise ValueError(f"solver state: particle array {name!r} "
+                                 + ("missing" if key not in d else "not used by this configuration"))
+            if key in d:
+                arr = np.array(d[key], dtype=dtype, order="C")
+                if arr.shape[0] != n:
+                    raise ValueError(f"solver state: particle array {name!r} has {arr.shape[0]} rows, expected {n}")
+                setattr(st, name, arr)
+        self.wall_ace = np.array(d["wall_ace"], np.float32, order="C").reshape(n, 3)
+        self._mdbc_mode = np.zeros(n, np.uint8)
+        self._out_code[:] = OUT_NONE
+        self._body_of_key = None
+        self._cells.set_grid(CellGrid.from_arrays(d))
+        self._divide(sort_bound=True)
 
     # ------------------------------------------------------------------ stages of the step sequence
     def _lap(self, timer: str, t0: float) -> None:

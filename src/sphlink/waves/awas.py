@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass, fields
 
 import numpy as np
 
@@ -114,6 +114,19 @@ class Awas:
         self.u_abs = 0.0  #: its rate-limited absorption part −(ω/m₁) η_R, without the drift correction [m/s]
         self.x = 0.0  #: accumulated correction displacement [m]
         self.samples: list[AwasSample] = []
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The controller's state (a checkpoint): velocities, displacement, the gauge history the delayed
+        reflection is read from, and the samples written to the AWAS CSV."""
+        rows = np.array([astuple(a) for a in self.samples], float).reshape(-1, len(fields(AwasSample)))
+        return {"u": np.asarray(self.u), "u_abs": np.asarray(self.u_abs), "x": np.asarray(self.x),
+                "hist_t": np.array(self._hist_t, float), "hist_r": np.array(self._hist_r, float), "samples": rows}
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        self.u, self.u_abs, self.x = float(d["u"]), float(d["u_abs"]), float(d["x"])
+        self._hist_t = [float(v) for v in d["hist_t"]]
+        self._hist_r = [float(v) for v in d["hist_r"]]
+        self.samples = [AwasSample(*(float(v) for v in row)) for row in d["samples"]]
 
     def measure(self, pos: np.ndarray, rho: np.ndarray, mass: np.ndarray, fluid: np.ndarray,
                 paddle_x: float) -> float:

@@ -114,6 +114,30 @@ class WaveMotion:
             p.applied = x_next
         return out
 
+    # ------------------------------------------------------------------ checkpoints
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """Each paddle's applied displacement and AWAS controller (a checkpoint), and the case motion's state
+        under ``base/``."""
+        d: dict[str, np.ndarray] = {}
+        for k, p in enumerate(self.paddles):
+            d[f"paddle{k}/applied"] = np.asarray(float(p.applied))
+            if p.awas is not None:
+                d.update({f"paddle{k}/awas/{n}": v for n, v in p.awas.state_dict().items()})
+        if self.base is not None and hasattr(self.base, "state_dict"):
+            d.update({f"base/{n}": v for n, v in self.base.state_dict().items()})
+        return d
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        if sum(1 for k in d if k.endswith("/applied")) != len(self.paddles):
+            raise ValueError("the checkpoint has another number of wave paddles")
+        for k, p in enumerate(self.paddles):
+            p.applied = float(d[f"paddle{k}/applied"])
+            if p.awas is not None:
+                pre = f"paddle{k}/awas/"
+                p.awas.load_state_dict({n[len(pre):]: v for n, v in d.items() if n.startswith(pre)})
+        if self.base is not None and hasattr(self.base, "load_state_dict"):
+            self.base.load_state_dict({n[5:]: v for n, v in d.items() if n.startswith("base/")})
+
     # ------------------------------------------------------------------ outputs
     def write_initial(self, outdir: str | Path, tmax: float, tout: float) -> list[Path]:
         """Write the ``<savemotion>``, ``<saveserie>`` and ``<saveseriewaves>`` CSVs; return their paths."""

@@ -294,6 +294,19 @@ class ContactModel:
         nsub = math.ceil(float(w.max()) / omega_base - 1e-9)
         return int(min(NSC_MAX_SUBSTEPS, max(1, nsub)))
 
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The contact events' bookkeeping (a checkpoint)."""
+        return {"in_event": self._in_event.copy(), "zeta_now": self._zeta_now.copy(),
+                "omega_event": self._omega_event.copy(), "base_dt": np.asarray(self._base_dt)}
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        if d["in_event"].shape != self._in_event.shape:
+            raise ValueError("the checkpoint has another number of contact pairs")
+        self._in_event = np.array(d["in_event"], bool)
+        self._zeta_now = np.array(d["zeta_now"], float)
+        self._omega_event = np.array(d["omega_event"], float)
+        self._base_dt = float(d["base_dt"])
+
     def nsc_loads(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Contact force and torque (about the centre) on each floating body from MuJoCo's last solve."""
         nf = len(self.float_bodies)

@@ -733,6 +733,68 @@ class MujocoEngine:
     def report(self) -> dict[str, np.ndarray]:
         return {k: v.copy() for k, v in self._report.items()}
 
+    # ------------------------------------------------------------------ checkpoints
+    #: Model parameters the engine changes while it runs (time-varying coefficients, step-dependent constraint
+    #: time constants, contact stiffness and look-ahead): a checkpoint keeps them.
+    _MUTABLE_MODEL = ("jnt_stiffness", "dof_damping", "tendon_stiffness", "tendon_damping", "eq_solref",
+                      "tendon_solref_fri", "pair_solref", "pair_solimp", "pair_gap")
+
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """The engine's full state between steps (a checkpoint): MuJoCo's integration state (time, qpos, qvel,
+        act, warm start, applied forces: ``mj_getState``), the committed state the next advance restarts from,
+        the model parameters the engine changes, the contact-event bookkeeping and the last report."""
+        m, d = self.model, self.data
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        full = np.zeros(mujoco.mj_stateSize(m, spec))
+        mujoco.mj_getState(m, d, full, spec)
+        c = self._c_state
+        out = {"mj_state": full, "timestep": np.asarray(m.opt.timestep), "c_qpos": self._c_qpos,
+               "c_qvel": self._c_qvel, "c_warm": self._c_warm, "c_time": np.asarray(self._c_time),
+               "c_center": c.center, "c_quat": c.quat, "c_vel": c.vel, "c_omega": c.omega,
+               "paused": np.asarray(self._paused), "substeps": np.asarray(self.substeps),
+               "contact_force": self._contact_load[0], "contact_torque": self._contact_load[1]}
+        for name in self._MUTABLE_MODEL:
+            out[f"model/{name}"] = np.array(getattr(m, name))
+        for k, v in self._report.items():
+            out[f"report/{k}"] = np.array(v)
+        fr = getattr(self, "_friction", {})
+        out["friction_id"] = np.array(sorted(fr), np.int64)
+        out["friction"] = np.array([fr[k] for k in sorted(fr)], np.float64)
+        if self.contacts is not None:
+            out.update({f"contacts/{k}": v for k, v in self.contacts.state_dict().items()})
+        return {k: np.array(v) for k, v in out.items()}
+
+    def load_state_dict(self, st: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`state_dict` of an engine configured with the same system (ValueError when
+        the sizes differ)."""
+        m, d = self.model, self.data
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        if st["mj_state"].shape != (mujoco.mj_stateSize(m, spec),) or st["c_qpos"].shape != d.qpos.shape:
+            raise ValueError("the checkpoint's MuJoCo model has other sizes than this case's")
+        for name in self._MUTABLE_MODEL:
+            getattr(m, name)[...] = st[f"model/{name}"]
+        m.opt.timestep = float(st["timestep"])
+        mujoco.mj_setState(m, d, np.array(st["mj_state"], np.float64), spec)
+        self._c_qpos, self._c_qvel, self._c_warm = (np.array(st[k]) for k in ("c_qpos", "c_qvel", "c_warm"))
+        self._c_time = float(st["c_time"])
+        self._c_state = BodyStates(*(np.array(st[k]) for k in ("c_center", "c_quat", "c_vel", "c_omega")))
+        self._paused = bool(st["paused"])
+        self.substeps = int(st["substeps"])
+        self._contact_load = (np.array(st["contact_force"]), np.array(st["contact_torque"]))
+        self._report = {k[len("report/"):]: np.array(v) for k, v in st.items() if k.startswith("report/")}
+        self._friction = {int(k): float(v) for k, v in zip(st["friction_id"], st["friction"], strict=True)}
+        if self.contacts is not None:
+            self.contacts.load_state_dict({k[len("contacts/"):]: v for k, v in st.items()
+                                           if k.startswith("contacts/")})
+        # the derived quantities an advance leaves (positions, sites, tendon lengths), for outputs
+        if m.ntendon:
+            mujoco.mj_fwdPosition(m, d)
+            mujoco.mj_fwdVelocity(m, d)
+        else:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            mujoco.mj_comVel(m, d)
+
     def summary(self) -> str:
         assert self.system is not None and self.model is not None
         m = self.model

@@ -3,7 +3,8 @@
 The measurement is benchmarks/bench_memory.py (the 2-D dam break at dp = 0.05 m, 1001 particles, stepped
 through ``Simulation.step`` with about 100 outputs to a temporary folder), run in a fresh interpreter so that
 nothing else of the test session sits in its memory; it writes its results with ``--json``.
-Measured (sphlink 0.1, one Numba thread): see the benchmark's output; about 3 minutes on one core.
+Measured (sphlink 0.1, one Numba thread, 2-core x86_64): RSS 182.48 MiB at step 10^4, 182.63 MiB at 10^5,
+growth +0.08 % (99 outputs, 42 fluid particles out by the end); 577 steps/s, about 3 minutes.
 """
 
 from __future__ import annotations

@@ -284,6 +284,27 @@ def _jsonable(v: Any) -> Any:
     return v
 
 
+def _file_digest(path: Path) -> str:
+    import hashlib
+
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        return ""
+
+
+def _check_case_file(ck: Any, path: Path) -> None:
+    """Refuse a checkpoint whose case file is not ``path``'s content (CheckpointError)."""
+    from sphlink.io.checkpoint import CheckpointError
+
+    meta = ck.meta
+    if meta.get("case_sha256") != _file_digest(path):
+        was = meta.get("options", {}).get("file")
+        raise CheckpointError(f"the checkpoint is of case {meta.get('case')!r} ({was}); "
+                              f"{path} is another case or has changed since (a restart continues the same case; to "
+                              "run longer give a larger tmax / --tmax)", file=str(ck.path))
+
+
 def config_fingerprint(config: Any) -> dict[str, Any]:
     """The solver configuration as plain JSON values (enums as numbers), to compare two runs' setups."""
     import dataclasses
@@ -623,13 +644,6 @@ class Simulation:
             self._particles_digest = h.hexdigest()
         return self._particles_digest
 
-    def _case_digest(self) -> str:
-        import hashlib
-
-        try:
-            return hashlib.sha256(Path(self.case.path).read_bytes()).hexdigest()
-        except OSError:
-            return ""
 
     def _checkpointed_now(self) -> bool:
         return self.last_checkpoint is not None and self._ck_step == self.solver.nstep
@@ -659,7 +673,7 @@ class Simulation:
             arrays.update(prefixed("motion", self.motion.state_dict()))
         if self.chrono_outputs is not None:
             arrays.update(prefixed("chrono_outputs", self.chrono_outputs.state_dict()))
-        meta = {"sphlink": __version__, "case": self.case.name, "case_sha256": self._case_digest(),
+        meta = {"sphlink": __version__, "case": self.case.name, "case_sha256": _file_digest(Path(self.case.path)),
                 "particles_sha256": self._digest_particles(), "config": config_fingerprint(self.config),
                 "options": self.options, "time": self.solver.time, "nstep": self.solver.nstep,
                 "written": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
@@ -723,6 +737,7 @@ class Simulation:
         if case is None:
             case = opts["file"]
         if not isinstance(case, Case):
+            _check_case_file(ck, Path(case))
             case = load_case(case, dp=float(opts["dp"]))
         sim = cls(case, outdir, tmax=float(opts["tmax"]) if tmax is None else tmax, tout=float(opts["tout"]),
                   threads=threads, engine=engine, callback=callback,
@@ -741,14 +756,10 @@ class Simulation:
         if meta.get("sphlink") != __version__:
             raise CheckpointError(f"the checkpoint was written by sphlink {meta.get('sphlink')}, this is sphlink "
                                   f"{__version__}: restart it with that version", file=where)
-        old_file = meta.get("options", {}).get("file")
-        if meta.get("case_sha256") != self._case_digest():
-            raise CheckpointError(f"the checkpoint is of case {meta.get('case')!r} ({old_file}); {self.case.path} "
-                                  "is another case or has changed since (a restart continues the same case; to run "
-                                  "longer give a larger tmax / --tmax)", file=where)
         if meta.get("particles_sha256") != self._digest_particles():
             raise CheckpointError(f"{self.case.path} generates other particles than the checkpointed run (another dp, "
                                   "or changed geometry files)", file=where)
+        _check_case_file(ck, Path(self.case.path))
         cfg, old = config_fingerprint(self.config), meta.get("config", {})
         diff = [k for k in sorted(set(cfg) | set(old)) if cfg.get(k) != old.get(k)]
         if diff:

@@ -57,6 +57,8 @@ SCAN_CHUNK = 256
 WRENCH_CHUNKS = 1024
 
 _PARTICLE_FIELDS = ("pos", "vel", "rho", "ptype", "mk", "idp", "mass")
+#: Every field of ParticleState the solver may keep on the device, in the order of the CPU solver's checkpoints.
+_STATE_FIELDS = (*_PARTICLE_FIELDS, "vel_m1", "rho_m1", "tau", "normal")
 
 
 class GpuSolver(StepSequence):
@@ -220,7 +222,7 @@ class GpuSolver(StepSequence):
             return self._state_cache[2]
         n = self.n
         arrays = {k: v[:n].copy_to_host() for k, v in self.d.items()}
-        st = ParticleState(**{k: arrays.get(k) for k in (*_PARTICLE_FIELDS, "vel_m1", "rho_m1", "tau", "normal")})
+        st = ParticleState(**{k: arrays.get(k) for k in _STATE_FIELDS})
         self._state_cache = (self.nstep, self._version, st)
         return st
 
@@ -255,6 +257,51 @@ class GpuSolver(StepSequence):
 
     def _particle_counts(self) -> tuple[int, int]:
         return self.n, self.n_fluid0 - self.nout
+
+    # ------------------------------------------------------------------ checkpoints
+    def _backend_state(self) -> dict[str, np.ndarray]:
+        """The device arrays copied to the host, with the layout of ``Solver._backend_state`` (``p/<field>`` in
+        the current order, ``wall_ace`` (zeros when this solver keeps none), the cell grid)."""
+        n = self.n
+        d = {f"p/{name}": self.d[name][:n].copy_to_host() for name in _STATE_FIELDS if name in self.d}
+        d["wall_ace"] = self.wall_ace
+        d.update(self._grid.to_arrays())
+        return d
+
+    def _load_backend_state(self, d: dict[str, np.ndarray]) -> None:
+        """Copy a checkpoint's particle arrays into the device arrays, restore its cell grid and re-sort (the
+        identity permutation). The floating-body tables and t = 0 normals stay those of this solver (built from
+        the initial state, which a restart generates again)."""
+        n = self._check_restored(d, self._capacity)
+        for name in _STATE_FIELDS:
+            key = f"p/{name}"
+            if (key in d) != (name in self.d):
+                raise ValueError(f"solver state: particle array {name!r} "
+                                 + ("missing" if key not in d else "not used by this configuration"))
+        for name, dev in self.d.items():
+            arr = np.ascontiguousarray(d[f"p/{name}"], dtype=dev.dtype)
+            if arr.shape != (n, *dev.shape[1:]):
+                raise ValueError(f"solver state: particle array {name!r} has shape {arr.shape}, expected "
+                                 f"{(n, *dev.shape[1:])}")
+            if n:
+                dev[:n].copy_to_device(arr)
+        self.n = n
+        if "wall_ace" in self._aux:
+            if "wall_ace" not in d:
+                raise ValueError("solver state: particle array 'wall_ace' missing")
+            ace = np.ascontiguousarray(d["wall_ace"], dtype=np.float32)
+            if ace.shape != (n, 3):
+                raise ValueError(f"solver state: particle array 'wall_ace' has shape {ace.shape}, expected {(n, 3)}")
+            if n:
+                self._aux["wall_ace"][:n].copy_to_device(ace)
+        if self.mdbc:
+            self._launch(K.k_fill, self._capacity, self._aux["mdbc_mode"], self._capacity, 0)
+        self._launch(K.k_fill, self._capacity, self._out_code, self._capacity, 0)
+        self._use_grid(CellGrid.from_arrays(d))
+        self._sorted_nb = -1  # re-sort the boundaries into the restored grid
+        self._state_cache = None
+        self._version += 1
+        self._divide(sort_bound=True)
 
     # ------------------------------------------------------------------ stages of the step sequence
     def _verlet_update(self, dt: float, dt2: float, from_previous: bool, use_shift: bool) -> None:
@@ -472,7 +519,6 @@ class GpuSolver(StepSequence):
     def _divide(self, *, sort_bound: bool, symplectic_pre: bool = False, t_record: float = 0.0) -> None:
         """Sort by cell on the device, moving excluded fluid particles to the end and dropping them."""
         t0 = _time.perf_counter()
-        cuda = self.cuda
         n = self.n
         nb = self.nb
         blocks = self._reduction_blocks(n)
@@ -483,14 +529,8 @@ class GpuSolver(StepSequence):
             raise SimulationError(f"step {self.nstep + 1} (t={self.time:.6g} s): particle positions contain NaN "
                                   f"or infinity")
         if self._grid is None or not self._grid.contains(lo, hi):
-            self._grid = make_grid(lo, hi, np.asarray(self.domain_min, np.float64), self.constants.cell_size,
-                                   self.constants.search_range)
-            m = self._grid.ncells
-            self._begin_b = cuda.to_device(np.zeros(m + 2, np.int64))
-            self._begin_f = cuda.to_device(np.zeros(m + 2, np.int64))
-            self._counts = cuda.device_array(m + 1, np.int64)
-            self._offset = cuda.device_array(m + 1, np.int64)
-            self._partial = cuda.device_array((m + 1 + SCAN_CHUNK - 1) // SCAN_CHUNK, np.int64)
+            self._use_grid(make_grid(lo, hi, np.asarray(self.domain_min, np.float64), self.constants.cell_size,
+                                     self.constants.search_range))
             self.regrids += 1
             sort_bound = True
         if nb != getattr(self, "_sorted_nb", -1):
@@ -507,6 +547,17 @@ class GpuSolver(StepSequence):
         self._launch(K.k_fill, self.n, self._out_code, self.n, 0)
         self._version += 1
         self._sync("neighbours", t0)
+
+    def _use_grid(self, grid: CellGrid) -> None:
+        """Sort into ``grid`` from now on: allocate its cell-begin arrays and the counting-sort buffers."""
+        cuda = self.cuda
+        self._grid = grid
+        m = grid.ncells
+        self._begin_b = cuda.to_device(np.zeros(m + 2, np.int64))
+        self._begin_f = cuda.to_device(np.zeros(m + 2, np.int64))
+        self._counts = cuda.device_array(m + 1, np.int64)
+        self._offset = cuda.device_array(m + 1, np.int64)
+        self._partial = cuda.device_array((m + 1 + SCAN_CHUNK - 1) // SCAN_CHUNK, np.int64)
 
     def _sort_part(self, start: int, stop: int, begin: Any) -> int:
         """Counting sort of ``[start, stop)`` by cell into ``self._perm`` and ``begin``; return the end of the

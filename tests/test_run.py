@@ -118,7 +118,7 @@ def test_dambreak_2d_validation(shared_examples):
 
 
 def test_ctrl_c_finishes_cleanly(tmp_path):
-    """SIGINT during a run: the current step finishes, a last output is written, exit code 0."""
+    """SIGINT during a run: the current step finishes, a checkpoint is written, exit code 0."""
     import signal
     import subprocess
     import sys

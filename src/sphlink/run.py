@@ -20,9 +20,11 @@ Outputs in ``outdir`` (all written atomically):
   (total), wall time, and seconds spent per phase (neighbour search, interaction, integration, other =
   floating coupling and prescribed motion, engine = inside the multibody engine, output).
 
-Ctrl-C during :meth:`Simulation.run` finishes the current step, writes an output and stops cleanly. A run that
-blows up raises :class:`~sphlink.errors.SimulationError` after every output written before it is complete and
-listed.
+Ctrl-C or SIGTERM during :meth:`Simulation.run` finishes the current step, writes a checkpoint and stops
+cleanly. Checkpoints (``restart/Checkpoint_<step>.npz``, :mod:`sphlink.io.checkpoint`) are also written at the end
+of a run and every ``checkpoint_every``; :meth:`Simulation.restart` continues a run from its newest one, bit for
+bit, with the output files cut back to it. A run that blows up raises :class:`~sphlink.errors.SimulationError`
+after every output written before it is complete and listed.
 """
 
 from __future__ import annotations
@@ -145,6 +147,27 @@ def mdbc_normals(case: Case, particles: ParticleSet, config: Any) -> tuple[np.nd
     return ghost_normals(p.normals), out
 
 
+def damping_zones(case: Case) -> tuple[tuple[float, ...], ...]:
+    """The solver's damping-zone rows (:mod:`sphlink.sph.damping`) of the case's ``<damping>`` blocks."""
+    from sphlink.case.damping import DampingBox, DampingPlane
+    from sphlink.sph.damping import box_zone, cylinder_zone, plane_zone
+
+    rows = []
+    for blk in case.special:
+        if blk.name != "damping" or not blk.parsed:
+            continue
+        for z in blk.parsed:
+            common = {"overlimit": z.overlimit, "redumax": z.redumax, "factorxyz": z.factorxyz}
+            if isinstance(z, DampingPlane):
+                row = plane_zone(z.limitmin, z.limitmax, domain=z.domain, **common)
+            elif isinstance(z, DampingBox):
+                row = box_zone(z.limitmin, z.limitmax, directions=z.directions, **common)
+            else:
+                row = cylinder_zone(z.point1, z.point2, z.limitmin, z.limitmax, **common)
+            rows.append(tuple(float(v) for v in row))
+    return tuple(rows)
+
+
 def sph_config(case: Case, particles: ParticleSet, **overrides: Any):
     """The solver configuration (:class:`sphlink.sph.config.SphConfig`) of a case."""
     from sphlink.sph.config import SphConfig
@@ -163,6 +186,7 @@ def sph_config(case: Case, particles: ParticleSet, **overrides: Any):
         dt_fixed=par["DtFixed"], dt_all_particles=bool(par["DtAllParticles"]), rhop_out_min=par["RhopOutMin"],
         rhop_out_max=par["RhopOutMax"], domain_min=dmin, domain_max=dmax, boundary=par["Boundary"],
         slip_mode=par["SlipMode"], no_penetration=bool(par["NoPenetration"]), rigid_algorithm=par["RigidAlgorithm"],
+        damping=damping_zones(case),
     )
     if c.dim == 2:
         kw["gravity"] = (kw["gravity"][0], 0.0, kw["gravity"][2])
@@ -344,6 +368,9 @@ class Simulation:
         engine: multibody engine: ``"auto"`` (default), ``"rigid"``, ``"mujoco"`` or an engine object (only for
             cases with floating bodies).
         strict: read the case file strictly (unknown ``<parameter>`` keys are errors, not warnings).
+        checkpoint_every: periodic checkpoints (:func:`parse_checkpoint_every`: ``"0.5s"`` simulated seconds,
+            ``"10out"`` outputs, ``"30min"`` wall-clock minutes, ``None``/``"none"``); with an ``outdir`` a run
+            also writes one at its end and when stopped.
         callback: ``callback(ctx)`` called every coupling step (:class:`sphlink.coupling.CouplingContext`; only
             for cases with floating bodies).
         **overrides: fields of :class:`~sphlink.sph.config.SphConfig` to override (e.g. ``dt_fixed``); enum
@@ -466,6 +493,14 @@ class Simulation:
         self._ck_next_time = math.inf  # schedule of the periodic checkpoints (set at the start)
         self._ck_wall = 0.0
         self._ck_step = -1
+        #: why this run writes no checkpoints (None: it does, when it has an outdir)
+        self.checkpoint_off: str | None = None
+        if self.coupling is not None and not hasattr(self.coupling.engine, "state_dict"):
+            eng = self.coupling.engine
+            self.checkpoint_off = (f"the multibody engine {getattr(eng, 'name', type(eng).__name__)!r} has no "
+                                   "state_dict(): this run writes no checkpoints and cannot be restarted")
+            if self.outdir is not None:
+                self.warnings.append(self.checkpoint_off)
         self.restarted_from: Path | None = None
 
     def _wave_motion(self):
@@ -659,6 +694,8 @@ class Simulation:
         """
         if self.outdir is None:
             raise RuntimeError("a Simulation without outdir writes no checkpoint")
+        if self.checkpoint_off:
+            raise TypeError(self.checkpoint_off)
         import datetime
 
         from sphlink import __version__
@@ -795,6 +832,11 @@ class Simulation:
         self.last_checkpoint, self._ck_step = ck.path, self.solver.nstep
         self._schedule_checkpoints()
         if self.outdir is not None:
+            from sphlink.io.checkpoint import list_checkpoints
+
+            for newer in list_checkpoints(self.outdir):  # unusable ones skipped above: the run goes on from here
+                if newer.name > Path(ck.path).name:
+                    newer.unlink()
             self._resume_outputs(subtree(arrays, "chrono_outputs"))
 
     def _resume_outputs(self, chrono_state: dict[str, np.ndarray]) -> None:
@@ -853,7 +895,7 @@ class Simulation:
     def _periodic_checkpoint(self, output: bool) -> None:
         """The checkpoint ``checkpoint_every`` asks for after this step (``output``: one was just written)."""
         ce = self.checkpoint_every
-        if self.outdir is None or ce.kind is None:
+        if self.outdir is None or ce.kind is None or self.checkpoint_off:
             return
         if ce.kind == "outputs":
             due = output and self._part % int(ce.value) == 0
@@ -902,8 +944,9 @@ class Simulation:
         """Run to ``until`` [s] (default: ``tmax``), writing outputs every ``tout``; returns a :class:`RunSummary`.
 
         May be called again to go on (``run(until=0.2)``, then ``run()``); mixes with :meth:`step`. Reaching
-        ``tmax`` closes the run's files. Ctrl-C finishes the step, writes an output and returns with
-        ``interrupted=True``. Raises SimulationError on blow-up.
+        ``tmax`` closes the run's files and writes a checkpoint. Ctrl-C or SIGTERM finishes the step, writes a
+        checkpoint (without an outdir: an output row) and returns with ``interrupted=True``. Raises
+        SimulationError on blow-up.
         """
         t_end = self.tmax if until is None else float(until)
         if not t_end <= self.tmax + 1e-12:
@@ -949,7 +992,8 @@ class Simulation:
         finally:
             ended = interrupted or failed or self.solver.time >= self.tmax - 1e-12
             try:
-                if ended and not failed and self.outdir is not None and not self._checkpointed_now():
+                if (ended and not failed and self.outdir is not None and not self.checkpoint_off
+                        and not self._checkpointed_now()):
                     self.checkpoint()
             finally:
                 if ended:

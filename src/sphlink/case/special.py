@@ -1,9 +1,9 @@
 """``<execution><special>``: blocks kept raw-but-validated so ``sphlink check`` can report them.
 
 This version runs ``<wavepaddles>`` (read into typed definitions by :mod:`sphlink.case.wavepaddles`, kept in
-``SpecialBlock.parsed``) and ``<chrono>`` (read completely into a :class:`~sphlink.case.chrono.ChronoDef` by
-:mod:`sphlink.case.chrono`); the other blocks are checked for structure so that mistakes show up early
-(``<gauges>``: element names).
+``SpecialBlock.parsed``), ``<damping>`` (:mod:`sphlink.case.damping`, also in ``parsed``) and ``<chrono>`` (read
+completely into a :class:`~sphlink.case.chrono.ChronoDef` by :mod:`sphlink.case.chrono`); the other blocks are
+checked for structure so that mistakes show up early (``<gauges>``: element names).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ __all__ = ["read_special", "read_special_blocks", "SpecialRead", "SPECIAL_BLOCKS
 SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
     "gauges": ("measurement gauges (velocity, swl, maxz, force, mesh)", False),
     "shifting": ("shifting zones", False),
-    "damping": ("damping zones", False),
+    "damping": ("damping zones", True),
     "accinputs": ("external accelerations", False),
     "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", True),
     "mlayerpistons": ("multi-layer pistons", False),
@@ -89,6 +89,13 @@ def read_special_blocks(r: XmlReader, el: etree._Element | None, case_name: str 
         elif tag == "gauges":
             kinds = [str(g.tag) for g in r.children(ch, allowed=_GAUGES) if g.tag != "default"]
             summary = f"{len(kinds)} gauges ({', '.join(sorted(set(kinds)))})" if kinds else "no gauges"
+        elif tag == "damping":
+            from sphlink.case.damping import read_damping
+
+            parsed = read_damping(r, ch)
+            kinds = {"DampingPlane": "plane", "DampingBox": "box", "DampingCylinder": "cylinder"}
+            summary = (f"{len(parsed)} damping zones ({', '.join(kinds[type(z).__name__] for z in parsed)})"
+                       if parsed else "no active damping zone")
         elif tag == "initialize":
             from sphlink.case.initialize import read_initialize
 

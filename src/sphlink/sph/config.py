@@ -186,6 +186,8 @@ class SphConfig:
             ("FtMode Ext") skip those pairs for floating targets: floating bodies feel only the fluid, and
             collisions are the multibody engine's (or none).
         periodic: periodic axes (x, y, z); periodicity is not supported.
+        damping: damping zones, one row of :data:`sphlink.sph.damping.ZONE_WIDTH` numbers each (built by
+            ``sphlink.sph.damping.plane_zone``, ``box_zone``, ``cylinder_zone``); empty: none.
     """
 
     dim: int
@@ -228,6 +230,7 @@ class SphConfig:
     wall_density: int = BoundaryDensity.CONTINUITY
     rigid_algorithm: int = 1
     periodic: tuple[bool, bool, bool] = (False, False, False)
+    damping: tuple[tuple[float, ...], ...] = ()
 
     def __post_init__(self) -> None:
         # Options may be given as enum members, numbers or names ("extrapolated", "symplectic"): names become
@@ -266,6 +269,11 @@ class SphConfig:
         if len(self.periodic) != 3 or any(self.periodic):
             raise ValueError(f"periodic={self.periodic!r}: periodic boundaries (XPeriodicIncY, XYPeriodic, ...) "
                              "are not supported")
+        zones = tuple(tuple(float(v) for v in row) for row in self.damping)
+        object.__setattr__(self, "damping", zones)
+        if any(len(row) != _DAMPING_ZONE_WIDTH or not all(math.isfinite(v) for v in row) for row in zones):
+            raise ValueError(f"damping zones must be rows of {_DAMPING_ZONE_WIDTH} finite numbers "
+                             "(sphlink.sph.damping.plane_zone, box_zone, cylinder_zone)")
         if int(self.verlet_steps) != self.verlet_steps or self.verlet_steps < 1:
             raise ValueError(f"verlet_steps (VerletSteps) must be an integer >= 1, got {self.verlet_steps!r}")
         if self.shift_coef > 0:
@@ -290,6 +298,9 @@ class SphConfig:
         """True for 2h cells (``cell_mode`` full), False for h cells (half)."""
         return CELL_MODES[self.cell_mode] == "full"
 
+
+#: Columns of a damping zone row (sphlink.sph.damping.ZONE_WIDTH, which checks it equals this).
+_DAMPING_ZONE_WIDTH = 32
 
 #: The enum-valued fields of :class:`SphConfig`.
 _ENUM_FIELDS: dict[str, type[IntEnum]] = {

@@ -11,13 +11,14 @@ as a call to a new backend method that both backends implement.
 Verlet::
 
     [mDBC] interact -> dt -> motion of moving objects for dt -> shifting -> Verlet update [-> mDBC2 walls keep
-    their density] -> density check -> floating bodies (dt) -> apply motion -> divide (exclusion + cell sort)
+    their density] -> density check -> floating bodies (dt) [-> damping zones] -> apply motion -> divide
+    (exclusion + cell sort)
 
 Symplectic (dt = value chosen by the previous step, initially DtIni)::
 
     motion for dt -> [mDBC] interact -> dt_p -> predictor (dt/2) [-> mDBC2 keep] -> density check
     -> floating bodies (dt/2) -> divide -> [mDBC2] interact -> dt_c -> shifting -> corrector (dt) [-> mDBC2 keep]
-    -> density check -> floating bodies (dt) -> apply motion -> divide; next dt = min(dt_p, dt_c)
+    -> density check -> floating bodies (dt) [-> damping zones] -> apply motion -> divide; next dt = min(dt_p, dt_c)
 
 mDBC (``Boundary=2``, :mod:`sphlink.sph.mdbc`) corrects the boundary densities inside ``interact`` (after the
 pressures are prepared, before the pair loops) when asked: before every Verlet interaction and the Symplectic
@@ -35,6 +36,7 @@ Backend protocol (methods a subclass implements; arrays stay where the backend k
 * ``_predictor(dt)`` and ``_corrector(dt, use_shift)``: the Symplectic half steps (the predictor saves the
   start-of-step positions, velocities and densities the corrector restarts from);
 * ``_check_density(where)``: boundary and floating densities within range;
+* ``_damp(dt)``: the damping zones on the fluid velocities (:func:`sphlink.sph.damping.damp_particle`);
 * ``_body_force_sums(centers) -> (force, torque)`` (B,3) each, about ``centers`` [N, N m], and
   ``_place_bodies(states, coupling)``: the floating particles placed rigidly from the new body states, and
   ``_check_floating(stage)``;
@@ -240,6 +242,9 @@ class StepSequence:
         self.extrapolate_walls = cfg.wall_density == BoundaryDensity.EXTRAPOLATED
         self.mdbc = cfg.boundary == BoundaryMethod.MDBC  #: mDBC run (particles with normals)
         self.mdbc2 = self.mdbc and int(cfg.slip_mode) >= 2  #: mDBC with SlipMode 2 or 3
+        #: damping zones as the kernels take them, (zones, ZONE_WIDTH) float64 (sphlink.sph.damping)
+        self.damping_zones = np.array(cfg.damping, np.float64).reshape(len(cfg.damping), -1) if cfg.damping \
+            else np.zeros((0, 1))
 
     # ------------------------------------------------------------------ setup shared by the backends
     def _classify(self, st: ParticleState) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
@@ -425,6 +430,8 @@ class StepSequence:
         self._check_density("Verlet update")
         self._lap("integration", t0)
         self._run_floating(dt, "verlet")
+        if self.damping_zones.shape[0]:
+            self._damp(dt)
         self._apply_motion(transforms, dt, from_start=False)
         self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
         return dt, dt
@@ -456,6 +463,8 @@ class StepSequence:
         self._check_density("Symplectic corrector")
         self._lap("integration", t0)
         self._run_floating(dt, "corrector")
+        if self.damping_zones.shape[0]:
+            self._damp(dt)
         self.dt_pre = min(dt_p, dt_c)
         self._apply_motion(transforms, dt, from_start=True)
         self._divide(sort_bound=self.has_moving, t_record=self.time + dt)
@@ -563,6 +572,9 @@ class StepSequence:
         raise NotImplementedError
 
     def _check_density(self, where: str) -> None:
+        raise NotImplementedError
+
+    def _damp(self, dt: float) -> None:
         raise NotImplementedError
 
     def _body_force_sums(self, centers: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -29,6 +29,7 @@ from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
 from sphlink.sph.boundary import extrapolate_boundary_density, extrapolated_particles
 from sphlink.sph.cells import CellGrid, CellList, permute_1d, permute_2d
 from sphlink.sph.config import ParticleKind, ShiftingMode, SphConfig, floating_mode
+from sphlink.sph.damping import apply_damping
 from sphlink.sph.floating import body_force_sums, place_bodies
 from sphlink.sph.integrators import (
     OUT_NONE,
@@ -372,6 +373,12 @@ class Solver(StepSequence):
                               self.shift[:n])
         return True
 
+
+    def _damp(self, dt: float) -> None:
+        t0 = _time.perf_counter()
+        st = self.state
+        apply_damping(self.nb, st.n, float(dt), self.damping_zones, st.pos, st.vel, st.ptype)
+        self._lap("integration", t0)
 
     def _check_density(self, where: str) -> None:
         """Boundary and floating densities finite and at most ``rhop_out_max``. Particles mDBC corrected at the

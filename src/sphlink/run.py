@@ -473,6 +473,7 @@ class Simulation:
         if not self.tout > 0:
             raise CaseError("the output interval must be > 0", file=self.case.path)
         self.outdir = Path(outdir) if outdir is not None else None
+        self.gauges = self._gauge_system()  #: the case's <gauges> (sphlink.gauges.GaugeSystem), or None
         self.nfluid0 = p.count(FLUID)
         self.parts_out_max = float(self.case.parameters["PartsOutMax"])
         self._rows: list[dict[str, Any]] = []
@@ -515,6 +516,32 @@ class Simulation:
                           pos=p.pos, mk=p.mk, h=c.h, dp=c.dp, dim=c.dim, massfluid=c.massfluid,
                           zlimits=(cfg.domain_min[2], cfg.domain_max[2]))
 
+    def _gauge_system(self):
+        """The case's gauges (:class:`sphlink.gauges.GaugeSystem`), or None without a ``<gauges>`` block."""
+        blk = self.case.special_block("gauges")
+        if blk is None or not blk.parsed or not blk.parsed.gauges:
+            return None
+        from sphlink.gauges import GaugeConstants, GaugeSystem
+
+        c, cfg, p = self.particles.constants, self.config, self.particles
+
+        def targets(mkbound: int) -> tuple[int, bool]:
+            mk = int(self.case.mkconfig.mk_of_bound(mkbound))
+            sel = p.mk == mk
+            return mk, bool(np.any(sel) and np.all(p.ptype[sel] <= 1))
+
+        gc = GaugeConstants(dim=c.dim, dp=c.dp, h=c.h, massfluid=c.massfluid, massbound=c.massbound, rhop0=c.rhop0,
+                            b=c.b, gamma=c.gamma, domain_min=tuple(float(v) for v in cfg.domain_min),
+                            domain_max=tuple(float(v) for v in cfg.domain_max),
+                            cell=float(self.solver.constants.cell_size))
+        system = GaugeSystem(blk.parsed, gc, self.tout, self.tmax, targets, self.outdir, file=self.case.path)
+        self.warnings.extend(system.warnings)
+        return system
+
+    def _run_gauges(self) -> None:
+        if self.gauges is not None and self.gauges.due(self.solver.time):
+            self.gauges.update(self.solver.time, self.solver.state)
+
     # ------------------------------------------------------------------ outputs
     def _pressure(self, rho: np.ndarray) -> np.ndarray:
         """Tait pressure (Pa, float32) of densities, with the solver's own EOS kernel."""
@@ -539,6 +566,8 @@ class Simulation:
             self._write_springs(part)
         if self.waves is not None and self.outdir is not None:
             self.waves.write_outputs(self.outdir)
+        if self.gauges is not None:
+            self.gauges.flush()
         self.t_output += time.perf_counter() - t0
         timers = self.solver.timers
         self._rows.append({
@@ -710,6 +739,8 @@ class Simulation:
             arrays.update(prefixed("motion", self.motion.state_dict()))
         if self.chrono_outputs is not None:
             arrays.update(prefixed("chrono_outputs", self.chrono_outputs.state_dict()))
+        if self.gauges is not None:
+            arrays.update(prefixed("gauges", self.gauges.state_dict()))
         meta = {"sphlink": __version__, "case": self.case.name, "case_sha256": _file_digest(Path(self.case.path)),
                 "particles_sha256": self._digest_particles(), "config": config_fingerprint(self.config),
                 "options": self.options, "time": self.solver.time, "nstep": self.solver.nstep,
@@ -814,6 +845,8 @@ class Simulation:
                 self.coupling.load_state_dict(subtree(arrays, "coupling"))
             if self.motion is not None and hasattr(self.motion, "load_state_dict"):
                 self.motion.load_state_dict(subtree(arrays, "motion"))
+            if self.gauges is not None:
+                self.gauges.load_state_dict(subtree(arrays, "gauges"))
         except (ValueError, KeyError, TypeError, IndexError) as exc:
             raise CheckpointError(f"the checkpoint does not fit this case: {exc}", file=where) from None
         run = meta["run"]
@@ -882,6 +915,7 @@ class Simulation:
             if self.waves is not None:
                 self.waves.write_initial(self.outdir, self.tmax, self.tout)
         self._chrono_setup()
+        self._run_gauges()
         self.write_output(0, (math.nan, math.nan), self._wall0)
         self._schedule_checkpoints()
 
@@ -912,6 +946,7 @@ class Simulation:
         """One solver step, then the PartsOutMax check and the output that falls due."""
         info = self.solver.step()
         self._dts.append(float(info.dt))
+        self._run_gauges()
         if self.solver.nout > self.parts_out_max * self.nfluid0:
             raise SimulationError(
                 f"step {self.solver.nstep}, t={self.solver.time:.6g} s: {self.solver.nout} fluid particles "
@@ -1012,6 +1047,8 @@ class Simulation:
                           interrupted=interrupted, timers=dict(self.solver.timers, output=self.t_output))
 
     def _close_outputs(self) -> None:
+        if self.gauges is not None:
+            self.gauges.flush()
         if self.chrono_outputs is not None:
             self.chrono_outputs.close()
             self.chrono_outputs = None

@@ -7,6 +7,8 @@
   ``examples/waves2d/CaseWavesPiston2D_Def.xml`` (2-D piston flume, depth 0.25 m, dp 0.015 m, H = 0.04 m,
   T = 1.4 s, 1:10 beach from x = 4 m), written to a temporary folder, for the second-order and AWAS checks.
 
+* ``damped``, ``undamped`` (:func:`damping_run`): a flat flume closed by a wall, with and without a damping zone.
+
 Every run uses one thread; ``python tests/waves/flume.py piston 2 off on`` writes ``/tmp/flume_results_<arg>.json``
 (``piston_dbc``: the first-order flume with DualSPHysics' DBC walls instead of the extrapolated wall density).
 """
@@ -224,11 +226,60 @@ def wall_run(awas: bool, tmax: float = 11.5) -> dict:
     return out
 
 
+DAMP_WALL_X = 4.5  # damping flume: flat bottom, wall at x = 4.5 m (2.2 wavelengths from the piston)
+DAMP_ZONE = (2.2, 4.24)  # the zone: from x = 2.2 m, maximum reduction one wavelength (2.04 m) further
+DAMP_GAUGES = (0.6, 1.0, 1.4)  # spacings 0.2 L and 0.4 L
+DAMP_WINDOW = (7.0, 13.0)  # the zone's (or the wall's) reflection has long reached the gauges
+
+
+def damping_run(damped: bool, tmax: float = DAMP_WINDOW[1], dp: float = 0.02) -> dict:
+    """Regular waves (H = 0.04 m, T = 1.4 s, depth 0.25 m) in a flat flume closed by a wall at
+    :data:`DAMP_WALL_X`, with (``damped``) or without DualSPHysics' usual damping zone in front of it (plane zone
+    one wavelength long, ``redumax`` 10, ``overlimit`` 1 m, as 09_WavesPiston/CasePistonDamping). Incident and
+    reflected first harmonics are separated at :data:`DAMP_GAUGES` (Mansard & Funke 1980) over
+    :data:`DAMP_WINDOW`: the reflection coefficient is |R|/|I| (the piston re-reflects what comes back, so with the
+    plain wall the flume is a resonator and |R|/|I| stays near 1)."""
+    text = EXAMPLE.read_text()
+    wall = WALL_GEOMETRY.replace('<size x="2.25"', f'<size x="{DAMP_WALL_X + 0.25:g}"')
+    text = re.sub(r" *<setmkbound mk=\"0\" />\n *<drawprism.*?</drawprism>\n", wall, text, count=1, flags=re.S)
+    text = text.replace('<definition dp="0.015">', f'<definition dp="{dp:g}">')
+    text = text.replace('<pointmax x="7.2"', f'<pointmax x="{DAMP_WALL_X + 0.2:g}"')
+    if damped:
+        zone = (f"""            <damping>
+                <dampingzone>
+                    <limitmin x="{DAMP_ZONE[0]}" y="0" z="0" />
+                    <limitmax x="{DAMP_ZONE[1]}" y="0" z="0" />
+                    <overlimit value="1" />
+                    <redumax value="10" />
+                </dampingzone>
+            </damping>
+""")
+        text = text.replace("        <special>\n", "        <special>\n" + zone, 1)
+    wall0 = time.time()
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / f"Damping{int(damped)}_Def.xml"
+        path.write_text(text)
+        sim = Simulation(path, None, threads=1)
+        xs = np.array(DAMP_GAUGES)
+        t, eta = record_gauges(sim, xs, tmax, PERIOD / 28, zmin=0.1, zmax=0.4, swl=DEPTH)
+    g = float(np.linalg.norm(sim.particles.constants.gravity))
+    k = theory.wavenumber(PERIOD, DEPTH, g)
+    w = 2 * math.pi / PERIOD
+    sel = (t >= DAMP_WINDOW[0]) & (t <= tmax)
+    inc, ref = separate_incident_reflected(xs, t[sel], eta[:, sel], w, k)
+    return {"damped": damped, "dp": dp, "x": xs.tolist(), "t": t.tolist(), "eta": eta.tolist(),
+            "window": [DAMP_WINDOW[0], tmax], "incident_h": 2 * abs(inc), "reflected_h": 2 * abs(ref),
+            "reflection": abs(ref) / abs(inc), "steps": sim.solver.nstep, "particles": int(sim.particles.n),
+            "wall_s": time.time() - wall0}
+
+
 if __name__ == "__main__":
     out = {}
     for arg in sys.argv[1:] or ["piston", "1", "2", "off", "on"]:
         if arg in ("piston", "piston_dbc"):  # the slow test's run (extrapolated wall density), DualSPHysics' DBC
             r = piston_flume_run(**({} if arg == "piston_dbc" else {"wall_density": 2}))
+        elif arg in ("damped", "undamped"):
+            r = damping_run(arg == "damped")
         else:
             r = flume_run(int(arg)) if arg in ("1", "2") else wall_run(arg == "on")
         out[arg] = r

@@ -1,5 +1,5 @@
 """Slow SPH validation of the wavemaker (``pytest -m slow``; one thread: the first-order flume about 25 min, the
-other runs about 5 min each).
+other runs about 5 min each; the damping flume 2 x ~6 min).
 
 References (tolerances are the issue's acceptance criteria):
 
@@ -73,3 +73,14 @@ def test_awas_halves_reflection():
     on = flume.wall_run(True)
     ratio = on["paddle_reflection_h"] / off["paddle_reflection_h"]
     assert ratio <= 0.5, (off["paddle_reflection_h"], on["paddle_reflection_h"])
+
+
+def test_damping_zone_reflects_under_5_percent():
+    """Flat flume closed by a wall (x = 4.5 m): with DualSPHysics' usual damping zone (one wavelength, redumax 10)
+    in front of the wall the reflection coefficient |R|/|I| (Mansard & Funke at three gauges, t = 7-13 s) is
+    below 5 %; with the plain wall the same separation finds the wall's reflection (above 50 %)."""
+    damped = flume.damping_run(True)
+    plain = flume.damping_run(False)
+    assert damped["reflection"] < 0.05, damped["reflection"]
+    assert plain["reflection"] > 0.5, plain["reflection"]
+    assert damped["incident_h"] == pytest.approx(flume.HEIGHT, rel=0.25), damped["incident_h"]

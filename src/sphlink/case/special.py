@@ -1,9 +1,9 @@
 """``<execution><special>``: blocks kept raw-but-validated so ``sphlink check`` can report them.
 
 This version runs ``<wavepaddles>`` (read into typed definitions by :mod:`sphlink.case.wavepaddles`, kept in
-``SpecialBlock.parsed``), ``<damping>`` (:mod:`sphlink.case.damping`, also in ``parsed``) and ``<chrono>`` (read
-completely into a :class:`~sphlink.case.chrono.ChronoDef` by :mod:`sphlink.case.chrono`); the other blocks are
-checked for structure so that mistakes show up early (``<gauges>``: element names).
+``SpecialBlock.parsed``), ``<damping>`` (:mod:`sphlink.case.damping`) and ``<gauges>`` (:mod:`sphlink.case.gauges`),
+also in ``parsed``, and ``<chrono>`` (read completely into a :class:`~sphlink.case.chrono.ChronoDef` by
+:mod:`sphlink.case.chrono`); the other blocks are checked for structure so that mistakes show up early.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ __all__ = ["read_special", "read_special_blocks", "SpecialRead", "SPECIAL_BLOCKS
 
 # name -> (what it is, runs in this version)
 SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
-    "gauges": ("measurement gauges (velocity, swl, maxz, force, mesh)", False),
+    "gauges": ("measurement gauges (velocity, swl, maxz, force, mesh)", True),
     "shifting": ("shifting zones", False),
     "damping": ("damping zones", True),
     "accinputs": ("external accelerations", False),
@@ -42,8 +42,6 @@ SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
 }
 _REJECTED = {"boundextrap": "obsolete and rejected by DualSPHysics v5.4",
              "boundcorr": "obsolete and rejected by DualSPHysics v5.4"}
-
-_GAUGES = ("default", "velocity", "swl", "maxz", "force", "mesh")
 
 
 def _chrono_summary(chrono: ChronoDef) -> str:
@@ -87,8 +85,13 @@ def read_special_blocks(r: XmlReader, el: etree._Element | None, case_name: str 
             chrono = read_chrono(r, ch, case_name)
             summary = _chrono_summary(chrono)
         elif tag == "gauges":
-            kinds = [str(g.tag) for g in r.children(ch, allowed=_GAUGES) if g.tag != "default"]
+            from sphlink.case.gauges import read_gauges
+
+            parsed = read_gauges(r, ch)
+            kinds = [type(g).__name__.removesuffix("Gauge").lower() for g in parsed.gauges]
             summary = f"{len(kinds)} gauges ({', '.join(sorted(set(kinds)))})" if kinds else "no gauges"
+            if "mesh" in kinds:
+                summary += "; <mesh> gauges are not computed by this version"
         elif tag == "damping":
             from sphlink.case.damping import read_damping
 

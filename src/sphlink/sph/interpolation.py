@@ -23,7 +23,7 @@ from scipy.spatial import cKDTree
 from sphlink.sph.eos import compute_pressure
 from sphlink.sph.kernels import kernel_constants, wendland_w
 
-__all__ = ["interpolate", "surface_along_line"]
+__all__ = ["interpolate", "surface_along_line", "line_points"]
 
 
 @njit(cache=True)
@@ -81,28 +81,45 @@ def interpolate(points: np.ndarray, pos: np.ndarray, vel: np.ndarray, rho: np.nd
     return {"vel": out_vel, "rho": out_rho, "press": press, "kernelsum": ksum}
 
 
-def surface_along_line(p0: np.ndarray, p1: np.ndarray, spacing: float, pos: np.ndarray, rho: np.ndarray,
-                       mass: np.ndarray | float, h: float, dim: int, coefmass: float | None = None,
-                       massfluid: float | None = None) -> np.ndarray | None:
-    """Position where the fluid ends along the segment p0→p1 (Swl gauge), or None if never in fluid."""
+def line_points(p0: np.ndarray, p1: np.ndarray, spacing: float) -> np.ndarray:
+    """The points of a gauge line p0 → p1 as DualSPHysics places them (``JGaugeSwl::SetPoints``): n intervals,
+    n = floor(L/spacing), one more when the remainder is at least a tenth of the spacing, at least one; (n+1, 3)."""
     p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
     length = float(np.linalg.norm(p1 - p0))
-    n = max(int(np.floor(length / spacing)) + 1, 2)
-    s = np.linspace(0.0, 1.0, n)
-    pts = p0 + s[:, None] * (p1 - p0)
+    if not length > 0 or not spacing > 0:
+        return p0[None, :].copy()
+    n = int(length // spacing)
+    if length - spacing * n >= 0.1 * spacing:
+        n += 1
+    n = max(n, 1)
+    step = (p1 - p0) / length * (length / n)
+    return p0 + np.arange(n + 1)[:, None] * step
+
+
+def surface_along_line(p0: np.ndarray, p1: np.ndarray, spacing: float, pos: np.ndarray, rho: np.ndarray,
+                       mass: np.ndarray | float, h: float, dim: int, coefmass: float | None = None,
+                       massfluid: float | None = None, masslimit: float | None = None) -> np.ndarray | None:
+    """Position where the fluid ends along the segment p0→p1 (Swl gauge), or None if never in fluid.
+
+    The points are :func:`line_points`; at each the fluid mass sum Σ m_j V_j W is compared with the limit
+    (``masslimit`` [kg], else ``coefmass``·massfluid): the surface lies between the last point above it and the
+    next one below it, linearly interpolated (``JGaugeSwl::CalculeCpuT``; a point exactly at the limit is
+    neither). The last point when no point after the first wet one is below the limit.
+    """
+    pts = line_points(p0, p1, spacing)
+    n = len(pts)
     mass = np.broadcast_to(np.asarray(mass, float), rho.shape)
     mf = float(massfluid if massfluid is not None else np.median(mass))
-    limit = (coefmass if coefmass is not None else (0.4 if dim == 2 else 0.5)) * mf
+    limit = float(masslimit) if masslimit is not None else \
+        (coefmass if coefmass is not None else (0.4 if dim == 2 else 0.5)) * mf
     pi, pj, w = _pairs(pts, pos, h, dim)
     value = np.bincount(pi, mass[pj] * (mass[pj] / rho[pj]) * w, minlength=n)
-    above = value >= limit
-    if not above.any():
-        return None
-    first = int(np.argmax(above))
-    below = np.nonzero(~above[first:])[0]
-    if not len(below):
-        return pts[-1]
-    k = first + int(below[0])
-    v0, v1 = value[k - 1], value[k]
-    f = (v0 - limit) / (v0 - v1) if v0 != v1 else 0.0
-    return pts[k - 1] + f * (pts[k] - pts[k - 1])
+    prev = 0.0
+    for k in range(n):
+        v = float(value[k])
+        if v > limit:
+            prev = v
+        elif v < limit and prev:
+            f = (limit - prev) / (v - prev)
+            return pts[k - 1] + f * (pts[k] - pts[k - 1])
+    return pts[-1] if prev else None

@@ -11,7 +11,7 @@ numba-cuda compiles for the device (``@njit`` functions called from a CUDA kerne
 - cells: ``cell_of`` (:mod:`sphlink.sph.cells`); floating bodies: ``add_particle_wrench``, ``place_particle``
   and ``rigid_acceleration`` (:mod:`sphlink.sph.floating`), the extrapolated floating density
   ``extrapolate_density_at`` (:mod:`sphlink.sph.boundary`); mDBC: ``mdbc_correct_at`` and ``rotate_normal_at``
-  (:mod:`sphlink.sph.mdbc`).
+  (:mod:`sphlink.sph.mdbc`); damping zones: ``damp_particle`` (:mod:`sphlink.sph.damping`).
 
 What is device-specific is only the parallel plumbing: the counting sort by cell (histogram with atomics,
 chunked prefix sum, scatter with atomics, then an insertion sort of each cell's slice by the old index, so the
@@ -30,6 +30,7 @@ from numba import config, cuda, float64, njit
 
 from sphlink.sph import boundary as _boundary
 from sphlink.sph import cells as _cells
+from sphlink.sph import damping as _damping
 from sphlink.sph import eos as _eos
 from sphlink.sph import floating as _floating
 from sphlink.sph import integrators as _integrators
@@ -89,6 +90,7 @@ NFLAGS = len(FLAG_NAMES)
 
 _MOVING = int(ParticleKind.MOVING)
 _FLOATING = int(ParticleKind.FLOATING)
+_FLUID = int(ParticleKind.FLUID)
 
 
 @_device_helper
@@ -395,6 +397,18 @@ def k_transpose_tau(tau, n, tau_t):
     if i < n:
         for c in range(6):
             tau_t[c, i] = tau[i, c]
+
+
+# ------------------------------------------------------------------------------------------ damping zones
+damp_particle = _device(_damping.damp_particle)
+
+
+@cuda.jit
+def k_damping(nb, n, dt, zones, pos, vel, ptype):
+    """Damping zones on the fluid velocities (``damping.apply_damping``)."""
+    i = cuda.grid(1) + nb
+    if i < n and ptype[i] == _FLUID:
+        damp_particle(i, dt, zones, pos, vel)
 
 
 # ------------------------------------------------------------------------------------------ integrators

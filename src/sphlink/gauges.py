@@ -1,0 +1,256 @@
+"""The gauges of a run (``<special><gauges>``): measured during the run, written as DualSPHysics' CSV files.
+
+:class:`GaugeSystem` holds the case's gauges (:mod:`sphlink.case.gauges`) with their timing resolved (TimeOut,
+TimeMax), computes each from the particles when it falls due (:mod:`sphlink.sph.gauges` has what they
+measure) and buffers the rows it has to write; :meth:`GaugeSystem.flush` appends them to
+``Gauges<Vel|SWL|MaxZ|Force>_<name>.csv`` (at every output of the run, at a checkpoint and at the end). The
+timing follows ``JGaugeItem``: a gauge computes at every step whose time t is at least its next compute time
+and within ``computetime``, the next one being the first multiple of ``computedt`` after t (0: every step),
+and it stores a row when ``output`` is on, t is at least its next output time (multiples of ``outputdt``; 0:
+every computed value) and within ``outputtime``. The time column is written with 6 decimals (``%f``), the
+values, single precision, with ``%g``; columns are separated by ``;``.
+
+The gauges see the particles at the end of each step (after the prescribed motion and the cell sort), which
+are the particles an output writes: a velocity or Swl gauge at an output time has the value
+``sphlink measure`` finds in that output.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sphlink.case.gauges import ForceGauge, Gauge, GaugesDef, MaxZGauge, MeshGauge, SwlGauge, VelocityGauge
+from sphlink.errors import CaseError
+from sphlink.sph.gauges import gauge_force, gauge_maxz, gauge_swl, gauge_velocity
+
+__all__ = ["GaugeSystem", "GaugeConstants", "CSV_HEADERS"]
+
+#: File-name type and CSV header of each gauge kind (``JGaugeItem::GetNameType``, ``SaveResults``).
+CSV_HEADERS = {
+    VelocityGauge: ("Vel", "time [s];velx [m/s];vely [m/s];velz [m/s];posx [m];posy [m];posz [m]"),
+    SwlGauge: ("SWL", "time [s];swlx [m];swly [m];swlz [m];pos0x [m];pos0y [m];pos0z [m];pos2x [m];pos2y [m];"
+                      "pos2z [m]"),
+    MaxZGauge: ("MaxZ", "time [s];zmax [m];posx [m];posy [m];posz [m]"),
+    ForceGauge: ("Force", "time [s];force [N];forcex [N];forcey [N];forcez [N]"),
+}
+
+
+@dataclass(frozen=True)
+class GaugeConstants:
+    """What the gauges need of the run: constants, domain and cell lattice."""
+
+    dim: int
+    dp: float
+    h: float
+    massfluid: float
+    massbound: float
+    rhop0: float
+    b: float
+    gamma: float
+    domain_min: tuple[float, float, float]
+    domain_max: tuple[float, float, float]
+    cell: float  #: cell size of the neighbour search [m] (2h or h)
+
+
+def _fmt(v: float) -> str:
+    return f"{float(np.float32(v)):g}"
+
+
+def _next_multiple(t: float, dt: float) -> float:
+    """``JGaugeItem::SetTimeStep``: the first multiple of dt after t."""
+    nt = int(t / dt)
+    nxt = dt * nt
+    return nxt if nxt > t else dt * (nt + 1)
+
+
+@dataclass
+class _Item:
+    gauge: Gauge
+    path: Path | None
+    header: str
+    compute: tuple[float, float, float]  # dt, start, end
+    output: tuple[bool, float, float, float]  # on, dt, start, end
+    params: dict[str, Any] = field(default_factory=dict)
+    compute_next: float = 0.0
+    output_next: float = 0.0
+    rows: list[str] = field(default_factory=list)
+    started: bool = False  # the file has its header
+    last: tuple[float, np.ndarray] | None = None  # (time, value) of the last computation
+
+
+class GaugeSystem:
+    """The run's gauges.
+
+    Args:
+        gauges: the case's ``<gauges>`` block.
+        constants: :class:`GaugeConstants` of the run.
+        tout, tmax: the run's output interval and end time [s] (the timing defaults).
+        targets: for force gauges, the particle mk of each mkbound and whether it is a fixed or moving
+            boundary: ``targets(mkbound) -> (mk, ok)``.
+        outdir: where the CSV files go (None: computed, not written).
+        file: the case file (for error messages).
+
+    Raises:
+        CaseError: a force gauge on a mkbound that has no fixed or moving particles.
+    """
+
+    def __init__(self, gauges: GaugesDef, constants: GaugeConstants, tout: float, tmax: float, targets: Any,
+                 outdir: str | Path | None, file: str | None = None) -> None:
+        self.constants = c = constants
+        self.outdir = Path(outdir) if outdir is not None else None
+        self.warnings: list[str] = []
+        self.items: list[_Item] = []
+        for g in gauges.gauges:
+            if isinstance(g, MeshGauge):
+                self.warnings.append(f"{file}:{g.line}: <mesh> gauge '{g.name}' is not computed by this version")
+                continue
+            tm = g.timing
+            if tm.savevtkpart:
+                self.warnings.append(f"{file}:{g.line}: gauge '{g.name}': savevtkpart is not written by this version "
+                                     "(the CSV is)")
+            kind, header = CSV_HEADERS[type(g)]
+            compute = (tout if tm.computedt is None else tm.computedt, tm.computestart or 0.0,
+                       tmax if tm.computeend is None else tm.computeend)
+            output = (bool(tm.output), tout if tm.outputdt is None else tm.outputdt, tm.outputstart or 0.0,
+                      tmax if tm.outputend is None else tm.outputend)
+            path = self.outdir / f"Gauges{kind}_{g.name}.csv" if self.outdir is not None else None
+            item = _Item(g, path, header, compute, output)
+            if isinstance(g, SwlGauge):
+                item.params["pointdp"] = g.pointdp if g.pointdp is not None else g.pointdp_coef * c.dp
+                ml = g.masslimit if g.masslimit is not None else \
+                    c.massfluid * (g.masslimit_coef if g.masslimit_coef is not None else (0.4 if c.dim == 2 else 0.5))
+                item.params["masslimit"] = float(np.float32(ml))
+            elif isinstance(g, MaxZGauge):
+                item.params["distlimit"] = float(np.float32(g.distlimit * {"m": 1.0, "dp": c.dp, "h": c.h}
+                                                            [g.distlimit_unit]))
+            elif isinstance(g, ForceGauge):
+                mk, ok = targets(g.mkbound)
+                if not ok:
+                    raise CaseError(f"force gauge '{g.name}': mkbound={g.mkbound} has no fixed or moving boundary "
+                                    "particles (only fixed or moving particles are allowed)", file=file, line=g.line,
+                                    element="force")
+                item.params["mk"] = mk
+            self.items.append(item)
+
+    # ------------------------------------------------------------------ computing
+    def due(self, t: float) -> bool:
+        """True if some gauge computes at time t [s]."""
+        return any(self._due(it, t) for it in self.items)
+
+    @staticmethod
+    def _due(it: _Item, t: float) -> bool:
+        dt, start, end = it.compute
+        return t >= it.compute_next and start <= t <= end
+
+    def update(self, t: float, state: Any) -> None:
+        """Compute the gauges due at time t [s] from the particles (a :class:`~sphlink.sph.state.ParticleState`)
+        and buffer the rows due."""
+        items = [it for it in self.items if self._due(it, t)]
+        if not items:
+            return
+        fluid = state.ptype == 3
+        pos_f, vel_f, rho_f = state.pos[fluid], state.vel[fluid], state.rho[fluid]
+        for it in items:
+            value = self._measure(it, state, pos_f, vel_f, rho_f)
+            it.last = (t, value)
+            dt = it.compute[0]
+            if dt:
+                it.compute_next = _next_multiple(t, dt)
+            on, odt, ostart, oend = it.output
+            if on and t >= it.output_next and ostart <= t <= oend:
+                it.rows.append(self._row(it, t, value))
+                if odt:
+                    it.output_next = _next_multiple(t, odt)
+
+    def _measure(self, it: _Item, state: Any, pos_f, vel_f, rho_f) -> np.ndarray:
+        c = self.constants
+        g = it.gauge
+        if isinstance(g, VelocityGauge):
+            return gauge_velocity(g.point, pos_f, vel_f, rho_f, c.massfluid, c.h, c.dim,
+                                  (np.asarray(c.domain_min), np.asarray(c.domain_max)))
+        if isinstance(g, SwlGauge):
+            return gauge_swl(g.point0, g.point2, it.params["pointdp"], it.params["masslimit"], pos_f,
+                             rho_f.astype(np.float64), c.massfluid, c.h, c.dim)
+        if isinstance(g, MaxZGauge):
+            return np.array([gauge_maxz(g.point0, g.height, it.params["distlimit"], pos_f, c.cell, c.domain_min[2],
+                                        c.domain_min[2])])
+        sel = (state.mk == it.params["mk"]) & (state.ptype <= 1)
+        return gauge_force(state.pos[sel], state.rho[sel], pos_f, rho_f, c.massfluid, c.massbound, c.h, c.dim,
+                           c.rhop0, c.b, c.gamma)
+
+    @staticmethod
+    def _row(it: _Item, t: float, value: np.ndarray) -> str:
+        g = it.gauge
+        if isinstance(g, VelocityGauge):
+            vals = [*value, *g.point]
+        elif isinstance(g, SwlGauge):
+            vals = [*value, *g.point0, *g.point2]
+        elif isinstance(g, MaxZGauge):
+            vals = [value[0], *g.point0]
+        else:
+            f32 = value.astype(np.float32)
+            vals = [float(np.float32(math.sqrt(float(np.dot(f32, f32))))), *value]
+        return f"{t:f};" + ";".join(_fmt(v) for v in vals)
+
+    def values(self) -> dict[str, tuple[float, np.ndarray]]:
+        """The last (time [s], value) of each gauge by name: velocity (3,) [m/s], swl (3,) [m], maxz (1,) [m],
+        force (3,) [N]."""
+        return {it.gauge.name: it.last for it in self.items if it.last is not None}
+
+    # ------------------------------------------------------------------ files
+    def flush(self) -> None:
+        """Append the buffered rows to the CSV files (each created with its header at its first row)."""
+        for it in self.items:
+            if it.path is None or not it.rows:
+                it.rows.clear()
+                continue
+            text = ("" if it.started else it.header + "\n") + "\n".join(it.rows) + "\n"
+            it.path.parent.mkdir(parents=True, exist_ok=True)
+            fd = os.open(it.path, os.O_WRONLY | os.O_CREAT | os.O_APPEND | (0 if it.started else os.O_TRUNC), 0o644)
+            try:
+                os.write(fd, text.encode())
+            finally:
+                os.close(fd)
+            it.started = True
+            it.rows.clear()
+
+    # ------------------------------------------------------------------ checkpoints
+    def state_dict(self) -> dict[str, np.ndarray]:
+        """Each gauge's schedule and file length (rows flushed first) (a checkpoint)."""
+        self.flush()
+        d: dict[str, np.ndarray] = {}
+        for k, it in enumerate(self.items):
+            d[f"{k}/next"] = np.array([it.compute_next, it.output_next])
+            d[f"{k}/size"] = np.asarray(it.path.stat().st_size if it.started and it.path is not None else -1,
+                                        np.int64)
+            if it.last is not None:
+                d[f"{k}/last_t"] = np.asarray(it.last[0])
+                d[f"{k}/last"] = np.asarray(it.last[1], float)
+        return d
+
+    def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`state_dict`: the files are cut back to their length then (ValueError when a
+        file is shorter than it was, or the gauges differ)."""
+        if sum(1 for k in d if k.endswith("/next")) != len(self.items):
+            raise ValueError("the checkpoint has another number of gauges")
+        for k, it in enumerate(self.items):
+            it.compute_next, it.output_next = (float(v) for v in d[f"{k}/next"])
+            it.last = (float(d[f"{k}/last_t"]), np.array(d[f"{k}/last"])) if f"{k}/last" in d else None
+            it.rows.clear()
+            size = int(d[f"{k}/size"])
+            it.started = size >= 0
+            if it.path is None:
+                continue
+            if size < 0:
+                it.path.unlink(missing_ok=True)
+                continue
+            have = it.path.stat().st_size if it.path.exists() else -1
+            if have < size:
+                raise ValueError(f"{it.path} is shorter ({max(have, 0)} bytes) than at the checkpoint ({size} bytes)")
+            os.truncate(it.path, size)

@@ -168,6 +168,37 @@ def damping_zones(case: Case) -> tuple[tuple[float, ...], ...]:
     return tuple(rows)
 
 
+def acceleration_inputs(case: Case, particles: ParticleSet) -> tuple[Any, list[str]]:
+    """The case's ``<accinputs>`` as the solver takes them
+    (:class:`sphlink.sph.accinput.AccelerationInputs`, or None) and the warnings about them.
+
+    Raises:
+        CaseError: an input for an mkfluid the case has no particles of.
+    """
+    from sphlink.sph.accinput import AccelerationInput, AccelerationInputs
+
+    blk = case.special_block("accinputs")
+    if blk is None or not blk.parsed:
+        return None, []
+    inputs, notes = [], []
+    for d in blk.parsed:
+        if d.bound:
+            notes.append(f"{case.path}:{d.line}: <accinput mkbound=...>: imposed accelerations on floating bodies are "
+                         "not applied by this version (the run goes on without them)")
+            continue
+        mks = []
+        for v in d.mks:
+            mk = int(case.mkconfig.mk_of_fluid(v))
+            if not np.any((particles.mk == mk) & (particles.ptype == FLUID)):
+                raise CaseError(f"the mkfluid {v} with imposed acceleration is not present in the simulation",
+                                file=case.path, line=d.line, element="accinput")
+            mks.append(mk)
+        inputs.append(AccelerationInput(mks=tuple(mks), start=d.start, end=d.end, centre=d.centre,
+                                        keep_gravity=d.globalgravity, times=np.array(d.times, float),
+                                        acc=np.array(d.values, float)))
+    return (AccelerationInputs(inputs) if inputs else None), notes
+
+
 def sph_config(case: Case, particles: ParticleSet, **overrides: Any):
     """The solver configuration (:class:`sphlink.sph.config.SphConfig`) of a case."""
     from sphlink.sph.config import SphConfig
@@ -455,6 +486,8 @@ class Simulation:
             self.coupling = FloatingCoupling(self.system, make_engine(engine, self.system), p.pos, p.idp, p.mk,
                                              callback=callback)
         self.device = device
+        acc_inputs, notes = acceleration_inputs(self.case, p)
+        self.warnings.extend(notes)
         with numba_threads(self.threads):
             if p.count(FLUID) == 0:  # bodies in air: the multibody engine alone (sphlink.mechanics)
                 from sphlink.mechanics import MechanicsSolver
@@ -463,9 +496,11 @@ class Simulation:
             elif device == "gpu":
                 from sphlink.sph.gpu import GpuSolver
 
-                self.solver = GpuSolver(self.config, self.state, motion=self.motion, floating_update=self.coupling)
+                self.solver = GpuSolver(self.config, self.state, motion=self.motion, floating_update=self.coupling,
+                                        acc_inputs=acc_inputs)
             else:
-                self.solver = Solver(self.config, self.state, motion=self.motion, floating_update=self.coupling)
+                self.solver = Solver(self.config, self.state, motion=self.motion, floating_update=self.coupling,
+                                     acc_inputs=acc_inputs)
         if self.waves is not None:
             self.waves.attach(self.solver)
         self.tmax = float(self.case.parameters["TimeMax"] if tmax is None else tmax)

@@ -24,7 +24,7 @@ SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
     "gauges": ("measurement gauges (velocity, swl, maxz, force, mesh)", True),
     "shifting": ("shifting zones", False),
     "damping": ("damping zones", True),
-    "accinputs": ("external accelerations", False),
+    "accinputs": ("external accelerations", True),
     "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", True),
     "mlayerpistons": ("multi-layer pistons", False),
     "relaxationzones": ("relaxation zones", False),
@@ -99,6 +99,13 @@ def read_special_blocks(r: XmlReader, el: etree._Element | None, case_name: str 
             kinds = {"DampingPlane": "plane", "DampingBox": "box", "DampingCylinder": "cylinder"}
             summary = (f"{len(parsed)} damping zones ({', '.join(kinds[type(z).__name__] for z in parsed)})"
                        if parsed else "no active damping zone")
+        elif tag == "accinputs":
+            from sphlink.case.accinputs import read_accinputs
+
+            parsed = read_accinputs(r, ch)
+            summary = (f"{len(parsed)} acceleration inputs (" + ", ".join(
+                f"{'mkbound' if a.bound else 'mkfluid'} {','.join(map(str, a.mks))}" for a in parsed) + ")"
+                if parsed else "no active acceleration input")
         elif tag == "initialize":
             from sphlink.case.initialize import read_initialize
 

@@ -28,7 +28,8 @@ Backend protocol (methods a subclass implements; arrays stay where the backend k
 
 * ``_setup_arrays(state)``: take over the particles (sorted: fixed/moving boundaries first), allocate buffers;
 * ``interact(mdbc=True)``: boundary densities (extrapolated; mDBC when ``mdbc`` and the run uses it), pressure,
-  pair interactions and the maxima into ``self._red`` (raise on non-finite values);
+  pair interactions, the external accelerations (``acc_inputs.table(time)``) and the maxima into ``self._red``
+  (raise on non-finite values);
 * ``_keep_wall_density()``: SlipMode 2/3: the walls mDBC corrected get back the density it gave them;
 * ``_shifting(dt) -> bool``: shifting displacement (False when shifting is off);
 * ``_verlet_update(dt, dt2, from_previous, use_shift)``: the Verlet update, from the n-1 values when
@@ -198,6 +199,8 @@ class StepSequence:
         state: initial particles (checked here; the backend's ``_setup_arrays`` takes them over).
         motion: provider of moving-boundary displacements, or ``None``.
         floating_update: a body coupling, a plain hook function (CPU), or ``None``.
+        acc_inputs: external accelerations (:class:`sphlink.sph.accinput.AccelerationInputs`) added to the fluid
+            accelerations of every interaction at the step's start time, or ``None``.
 
     Raises:
         ValueError: invalid state (shapes, values, particles outside the domain, density out of range).
@@ -206,11 +209,13 @@ class StepSequence:
     state: ParticleState
 
     def __init__(self, config: SphConfig, state: ParticleState, motion: MotionProvider | None = None, *,
-                 floating_update: Any = None) -> None:
+                 floating_update: Any = None, acc_inputs: Any = None) -> None:
         self.config = cfg = config
         self.constants: SolverConstants = solver_constants(config)
         self.motion = motion
         self.floating_update = floating_update
+        #: external accelerations on the fluid (sphlink.sph.accinput.AccelerationInputs), or None
+        self.acc_inputs = acc_inputs
         state.validate()
         if np.any(state.rho < cfg.rhop_out_min) or np.any(state.rho > cfg.rhop_out_max):
             raise ValueError(f"initial densities must lie within [rhop_out_min, rhop_out_max]="

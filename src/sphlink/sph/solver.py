@@ -26,6 +26,7 @@ from numba import prange
 
 from sphlink.errors import SimulationError
 from sphlink.sph._jit import PARALLEL_MIN_LIGHT, dual_kernel
+from sphlink.sph.accinput import add_acc_inputs
 from sphlink.sph.boundary import extrapolate_boundary_density, extrapolated_particles
 from sphlink.sph.cells import CellGrid, CellList, permute_1d, permute_2d
 from sphlink.sph.config import ParticleKind, ShiftingMode, SphConfig, floating_mode
@@ -110,14 +111,15 @@ class Solver(StepSequence):
         motion: provider of moving-boundary displacements, or ``None``.
         floating_update: a body coupling (:class:`sphlink.coupling.FloatingCoupling`), a plain hook function
             ``f(solver, dt, stage)`` (see :mod:`sphlink.sph.sequence`), or ``None``.
+        acc_inputs: external accelerations on the fluid (:class:`sphlink.sph.accinput.AccelerationInputs`).
 
     Raises:
         ValueError: invalid state (shapes, values, particles outside the domain, density out of range).
     """
 
     def __init__(self, config: SphConfig, state: ParticleState, motion: MotionProvider | None = None, *,
-                 floating_update: FloatingHook | Any = None) -> None:
-        super().__init__(config, state, motion, floating_update=floating_update)
+                 floating_update: FloatingHook | Any = None, acc_inputs: Any = None) -> None:
+        super().__init__(config, state, motion, floating_update=floating_update, acc_inputs=acc_inputs)
         self._setup_arrays(state)
         self._cells = CellList(self.constants.cell_size, self.constants.search_range, self.domain_min,
                                self.state.n)
@@ -313,6 +315,10 @@ class Solver(StepSequence):
         if self.mdbc and mdbc:
             self._mdbc_correction()
         self._interact_fn(*self._interaction_args())
+        if self.acc_inputs is not None:
+            rows, active = self.acc_inputs.table(self.time)
+            add_acc_inputs(self.nb, n, rows, active, self.acc_inputs.mk_input, np.asarray(self.constants.gravity,
+                           np.float64), st.mk, st.ptype, st.pos, st.vel, self.ace[:n])
         if self.sps:
             compute_sps_tau.for_size(n)(self.nb, self.strain[:n], st.rho, self.constants.pair.spssmag,
                             self.constants.pair.spsblin, st.tau)

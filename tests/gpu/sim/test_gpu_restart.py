@@ -1,19 +1,23 @@
 """GPU checkpoints through Numba's CUDA simulator (run with NUMBA_ENABLE_CUDASIM=1): ``GpuSolver.state_dict`` /
 ``load_state_dict`` continue a run bit for bit, with the CPU solver's checkpoint layout.
 
-A run of N steps is compared with one stopped after N/2 steps, whose state is loaded into a GpuSolver freshly
-built from the initial particles and stepped N/2 more: the particles (order included), the time, the step count
-and the next dt must be identical, not close.
+Solver level: a GpuSolver is stepped, its state_dict taken (a copy on the host) and the same solver stepped on
+(a checkpoint must not change the run it is taken from); the state_dict is loaded into a GpuSolver freshly built
+from the initial particles and stepped as many steps: the particles (order included), the time, the step count
+and the next dt must be identical, not close. Simulation level: a run continued from a checkpoint by
+``Simulation.restart`` writes the files of an uninterrupted run in another folder.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
 from numba import config
 
+from sphlink.run import Simulation
 from sphlink.sph import ParticleKind, make_state
 from sphlink.sph.config import StepAlgorithm
 from sphlink.sph.gpu import GpuSolver
@@ -22,12 +26,11 @@ from tests.sph.tanks import tank_config, tank_state
 
 pytestmark = [pytest.mark.gpu, pytest.mark.skipif(not config.ENABLE_CUDASIM, reason="needs NUMBA_ENABLE_CUDASIM=1")]
 
-#: Steps of the uninterrupted run (the checkpoint is taken after half of them).
-STEPS = 4
+ROOT = Path(__file__).resolve().parents[3]
 
 
-def _dam_2d(dp: float = 0.0125, wall_height: float = 0.1, **overrides):
-    """A 2-D dam (a water column in half of a tank) of about 250 particles."""
+def _dam_2d(dp: float = 0.02, wall_height: float = 0.1, **overrides):
+    """A 2-D dam (a water column in half of a tank): 133 particles, 40 of them fluid."""
     cfg = tank_config(2, dp, 0.1, **overrides)
     st = tank_state(cfg, length=0.3, width=0.0, fluid_height=0.1, wall_height=wall_height)
     keep = ~((st.ptype == ParticleKind.FLUID) & (st.pos[:, 0] > 0.15))
@@ -58,22 +61,20 @@ def _assert_same_run(a: GpuSolver, b: GpuSolver) -> None:
     assert np.array_equal(a.wall_ace, b.wall_ace)
 
 
-def _restart_run(cfg, st, steps: int = STEPS):
-    """(uninterrupted solver, restarted solver, the checkpoint)."""
+def _restart_run(cfg, st, before: int = 1, after: int = 1):
+    """(the solver stepped ``before + after`` steps, the solver restarted after ``before`` steps, the checkpoint)."""
     whole = GpuSolver(cfg, st.copy(), block_size=64)
-    for _ in range(steps):
+    for _ in range(before):
         whole.step()
-    first = GpuSolver(cfg, st.copy(), block_size=64)
-    for _ in range(steps // 2):
-        first.step()
-    ck = {k: np.array(v, copy=True) for k, v in first.state_dict().items()}
-    del first
-    second = GpuSolver(cfg, st.copy(), block_size=64)
-    second.load_state_dict(ck)
-    assert second.nstep == steps // 2
-    for _ in range(steps - steps // 2):
-        second.step()
-    return whole, second, ck
+    ck = {k: np.array(v, copy=True) for k, v in whole.state_dict().items()}
+    for _ in range(after):
+        whole.step()
+    restarted = GpuSolver(cfg, st.copy(), block_size=64)
+    restarted.load_state_dict(ck)
+    assert restarted.nstep == before
+    for _ in range(after):
+        restarted.step()
+    return whole, restarted, ck
 
 
 @pytest.mark.parametrize("algorithm", [StepAlgorithm.SYMPLECTIC, StepAlgorithm.VERLET], ids=lambda a: a.name)
@@ -81,6 +82,7 @@ def test_restart_is_bit_identical(algorithm):
     cfg, st = _dam_2d(step_algorithm=algorithm)
     whole, restarted, ck = _restart_run(cfg, st)
     _assert_same_run(whole, restarted)
+    # Symplectic: the restarted step uses the restored next dt; Verlet: the restored n-1 arrays.
     assert ("p/vel_m1" in ck) == (algorithm == StepAlgorithm.VERLET)
     # The fluid moved: the comparison is not of two copies of the initial state.
     s = whole.state
@@ -124,3 +126,40 @@ def test_load_refuses_arrays_of_another_configuration():
     short = dict(ck, **{"p/mass": ck["p/mass"][:-1]})
     with pytest.raises(ValueError, match="mass"):
         gpu.load_state_dict(short)
+
+
+def _read_table(path: Path, ncols: int | None = None) -> list[list[str]]:
+    rows = [line.split(",") for line in path.read_text().splitlines()]
+    return [r[:ncols] for r in rows] if ncols else rows
+
+
+def test_simulation_restart_writes_the_uninterrupted_files(tmp_path):
+    """A floating box (Symplectic, 160 particles, 15 of them floating): the run stopped between two outputs and
+    continued by ``Simulation.restart`` ends with the particles, VTU files, PVD indexes, floating-body table and
+    Run.csv (but its timing columns) of the run that was never stopped."""
+    case = ROOT / "examples/floating2d/CaseFloatingBox2D_Def.xml"
+    opts = dict(dp=0.08, tmax=0.0035, tout=0.0032, device="gpu", checkpoint_every=None)  # 3 steps
+    whole = Simulation(case, tmp_path / "whole", **opts)
+    whole.run(progress=False)
+    assert whole.solver.nstep == 3 and whole._part == 1
+    first = Simulation(case, tmp_path / "legs", **opts)
+    first.run(until=0.0025, progress=False)  # 1 step, before output 1
+    first.checkpoint()
+    assert 0 < first.solver.nstep < whole.solver.nstep
+    del first
+    second = Simulation.restart(tmp_path / "legs")
+    assert isinstance(second.solver, GpuSolver) and second.solver.nstep == 1
+    second.run(progress=False)
+    assert (second.solver.time, second.solver.nstep) == (whole.solver.time, whole.solver.nstep)
+    sa, sb = whole.solver.state, second.solver.state
+    for name in ("idp", "pos", "vel", "rho"):
+        assert np.array_equal(getattr(sa, name), getattr(sb, name)), name
+    assert np.array_equal(whole.solver.wall_ace, second.solver.wall_ace)
+    a, b = tmp_path / "whole", tmp_path / "legs"
+    vtus = sorted(p.relative_to(a) for p in a.rglob("*.vtu"))
+    assert vtus == sorted(p.relative_to(b) for p in b.rglob("*.vtu")) and len(vtus) == 4
+    for rel in vtus:
+        assert (a / rel).read_bytes() == (b / rel).read_bytes(), rel
+    for name in ("CaseFloatingBox2D.pvd", "CaseFloatingBox2D_bodies.pvd", "floatings.csv"):
+        assert (a / name).read_text() == (b / name).read_text(), name
+    assert _read_table(a / "Run.csv", 7) == _read_table(b / "Run.csv", 7)

@@ -11,7 +11,8 @@ numba-cuda compiles for the device (``@njit`` functions called from a CUDA kerne
 - cells: ``cell_of`` (:mod:`sphlink.sph.cells`); floating bodies: ``add_particle_wrench``, ``place_particle``
   and ``rigid_acceleration`` (:mod:`sphlink.sph.floating`), the extrapolated floating density
   ``extrapolate_density_at`` (:mod:`sphlink.sph.boundary`); mDBC: ``mdbc_correct_at`` and ``rotate_normal_at``
-  (:mod:`sphlink.sph.mdbc`); damping zones: ``damp_particle`` (:mod:`sphlink.sph.damping`).
+  (:mod:`sphlink.sph.mdbc`); damping zones: ``damp_particle`` (:mod:`sphlink.sph.damping`);
+  external accelerations: ``acc_input_at`` (:mod:`sphlink.sph.accinput`).
 
 What is device-specific is only the parallel plumbing: the counting sort by cell (histogram with atomics,
 chunked prefix sum, scatter with atomics, then an insertion sort of each cell's slice by the old index, so the
@@ -28,6 +29,7 @@ import math
 
 from numba import config, cuda, float64, njit
 
+from sphlink.sph import accinput as _accinput
 from sphlink.sph import boundary as _boundary
 from sphlink.sph import cells as _cells
 from sphlink.sph import damping as _damping
@@ -409,6 +411,22 @@ def k_damping(nb, n, dt, zones, pos, vel, ptype):
     i = cuda.grid(1) + nb
     if i < n and ptype[i] == _FLUID:
         damp_particle(i, dt, zones, pos, vel)
+
+
+# ------------------------------------------------------------------------------------------ external accelerations
+acc_input_at = _device(_accinput.acc_input_at)
+
+
+@cuda.jit
+def k_acc_inputs(nb, n, rows, active, mk_input, gx, gy, gz, mk, ptype, pos, vel, ace):
+    """External accelerations on the fluid (``accinput.add_acc_inputs``)."""
+    i = cuda.grid(1) + nb
+    if i < n and ptype[i] == _FLUID:
+        m = mk[i]
+        if 0 <= m < mk_input.shape[0]:
+            k = mk_input[m]
+            if k >= 0 and active[k] != 0:
+                acc_input_at(i, rows[k], gx, gy, gz, pos, vel, ace)
 
 
 # ------------------------------------------------------------------------------------------ integrators

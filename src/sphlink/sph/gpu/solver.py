@@ -69,6 +69,7 @@ class GpuSolver(StepSequence):
         state: initial particles (copied to the device; not modified).
         motion: provider of moving-boundary displacements, or ``None``.
         floating_update: a body coupling (:class:`sphlink.coupling.FloatingCoupling`), or ``None``.
+        acc_inputs: external accelerations on the fluid (:class:`sphlink.sph.accinput.AccelerationInputs`).
         block_size: threads per block of the per-particle kernels.
 
     Raises:
@@ -78,12 +79,15 @@ class GpuSolver(StepSequence):
     """
 
     def __init__(self, config: SphConfig, state: ParticleState, motion: MotionProvider | None = None, *,
-                 floating_update: Any = None, block_size: int = DEFAULT_BLOCK_SIZE) -> None:
+                 floating_update: Any = None, acc_inputs: Any = None, block_size: int = DEFAULT_BLOCK_SIZE) -> None:
         self.cuda = require_cuda()
-        super().__init__(config, state, motion, floating_update=floating_update)
+        super().__init__(config, state, motion, floating_update=floating_update, acc_inputs=acc_inputs)
         self.block_size = int(block_size)
         self._state_cache: tuple[int, int, ParticleState] | None = None
         self._version = 0
+        self._zones = None  # damping zones on the device (uploaded at the first damping stage)
+        self._mk_input = (self.cuda.to_device(np.ascontiguousarray(acc_inputs.mk_input, np.int32))
+                          if acc_inputs is not None else None)
         self._setup_arrays(state)
         self._setup_floating()
         self._grid: CellGrid | None = None
@@ -278,22 +282,19 @@ class GpuSolver(StepSequence):
             if (key in d) != (name in self.d):
                 raise ValueError(f"solver state: particle array {name!r} "
                                  + ("missing" if key not in d else "not used by this configuration"))
-        for name, dev in self.d.items():
-            arr = np.ascontiguousarray(d[f"p/{name}"], dtype=dev.dtype)
-            if arr.shape != (n, *dev.shape[1:]):
-                raise ValueError(f"solver state: particle array {name!r} has shape {arr.shape}, expected "
-                                 f"{(n, *dev.shape[1:])}")
-            if n:
-                dev[:n].copy_to_device(arr)
-        self.n = n
+        copies = [(dev, np.ascontiguousarray(d[f"p/{name}"], dtype=dev.dtype), name) for name, dev in self.d.items()]
         if "wall_ace" in self._aux:
             if "wall_ace" not in d:
                 raise ValueError("solver state: particle array 'wall_ace' missing")
-            ace = np.ascontiguousarray(d["wall_ace"], dtype=np.float32)
-            if ace.shape != (n, 3):
-                raise ValueError(f"solver state: particle array 'wall_ace' has shape {ace.shape}, expected {(n, 3)}")
-            if n:
-                self._aux["wall_ace"][:n].copy_to_device(ace)
+            copies.append((self._aux["wall_ace"], np.ascontiguousarray(d["wall_ace"], dtype=np.float32), "wall_ace"))
+        for dev, arr, name in copies:  # every array checked before the first one is written
+            if arr.shape != (n, *dev.shape[1:]):
+                raise ValueError(f"solver state: particle array {name!r} has shape {arr.shape}, expected "
+                                 f"{(n, *dev.shape[1:])}")
+        if n:
+            for dev, arr, _ in copies:
+                dev[:n].copy_to_device(arr)
+        self.n = n
         if self.mdbc:
             self._launch(K.k_fill, self._capacity, self._aux["mdbc_mode"], self._capacity, 0)
         self._launch(K.k_fill, self._capacity, self._out_code, self._capacity, 0)
@@ -377,6 +378,12 @@ class GpuSolver(StepSequence):
                      self._vx, self._vy, self._vz, d["rho"], self._press, self._imass if self.mdbc2 else d["mass"],
                      d["ptype"], self._tau_t, tv[0], tv[1], tv[2],
                      self._ace, self._ar, self._visc, self._shift_sum, self._shift_off, self._strain)
+        if self.acc_inputs is not None:
+            rows, active = self.acc_inputs.table(self.time)
+            gx, gy, gz = (float(v) for v in self.constants.gravity)
+            self._launch(K.k_acc_inputs, n - self.nb, self.nb, n, self.cuda.to_device(rows),
+                         self.cuda.to_device(active), self._mk_input, gx, gy, gz, d["mk"], d["ptype"], d["pos"],
+                         d["vel"], self._ace)
         if self.sps:
             self._launch(K.k_sps_tau, n - self.nb, self.nb, n, self._strain, d["rho"], c.pair.spssmag,
                          c.pair.spsblin, d["tau"])
@@ -392,6 +399,16 @@ class GpuSolver(StepSequence):
                 self._raise_nonfinite(name, key)
         self._red.vel_max, self._red.ace_max, self._red.visc_dt_max = vmax, amax, cmax
         self.timers["interaction"] += _time.perf_counter() - t0
+
+    def _damp(self, dt: float) -> None:
+        t0 = _time.perf_counter()
+        if self._zones is None:
+            self._zones = self.cuda.to_device(np.ascontiguousarray(self.damping_zones, np.float64))
+        d = self.d
+        self._launch(K.k_damping, self.n - self.nb, self.nb, self.n, float(dt), self._zones, d["pos"], d["vel"],
+                     d["ptype"])
+        self._version += 1
+        self._sync("integration", t0)
 
     @property
     def _mdbc_mode(self) -> Any:

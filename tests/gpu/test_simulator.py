@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-#: The simulator runs every CUDA thread as a Python thread: the tiny cases take 5-9 minutes on 2 cores.
-TIMEOUT_S = 1200
+#: The simulator runs every CUDA thread as a Python thread: the tiny cases take 12-20 minutes on 2 cores.
+TIMEOUT_S = 2400
 
 pytestmark = pytest.mark.gpu
 

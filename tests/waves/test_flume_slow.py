@@ -78,7 +78,9 @@ def test_awas_halves_reflection():
 def test_damping_zone_reflects_under_5_percent():
     """Flat flume closed by a wall (x = 4.5 m): with DualSPHysics' usual damping zone (one wavelength, redumax 10)
     in front of the wall the reflection coefficient |R|/|I| (Mansard & Funke at three gauges, t = 7-13 s) is
-    below 5 %; with the plain wall the same separation finds the wall's reflection (above 50 %)."""
+    below 5 %; with the plain wall the same separation finds the wall's reflection (above 50 %). Measured (dp 0.02,
+    12 min per run on one thread): 1.04 % damped, 86.7 % plain; incident height 0.035 m (H = 0.04 m: the coarse
+    resolution, H = 2 dp, loses 12 %)."""
     damped = flume.damping_run(True)
     plain = flume.damping_run(False)
     assert damped["reflection"] < 0.05, damped["reflection"]

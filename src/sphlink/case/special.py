@@ -25,7 +25,7 @@ SPECIAL_BLOCKS: dict[str, tuple[str, bool]] = {
     "shifting": ("shifting zones", False),
     "damping": ("damping zones", True),
     "accinputs": ("external accelerations", True),
-    "wavepaddles": ("wave makers (piston, flap, spectra, AWAS)", True),
+    "wavepaddles": ("wave makers (piston, flap, spectra, solitary, AWAS)", True),
     "mlayerpistons": ("multi-layer pistons", False),
     "relaxationzones": ("relaxation zones", False),
     "chrono": ("multibody coupling (bodies, links, collisions)", True),

@@ -2,9 +2,12 @@
 
 Elements and defaults follow DualSPHysics' ``_FmtXML_WavePaddles.xml`` (and, for ``<awas_zsurf>``, the
 10_PointAbsorber example).  Supported: ``<piston>`` (waveorder 1 or 2, optional ``<usefiledata>``),
-``<flap>``, ``<piston_spectrum>`` and ``<flap_spectrum>`` (waveorder 1), each with ``<savemotion>``;
-``<awas_zsurf>`` inside a ``<piston>``/``<piston_spectrum>``.  ``<piston_focused>``, ``<solitary>`` and
-second-order irregular generation are rejected with a located error.
+``<flap>``, ``<piston_spectrum>`` and ``<flap_spectrum>`` (waveorder 1), ``<piston_solitary>`` (DualSPHysics'
+``_FmtXML_WavePaddlesSolitary.xml``: ``theory`` 1 Rayleigh, 2 Boussinesq (default), 3 KdV; ``waves`` with
+``startcoefN``/``durationcoefN``/``waveheightN`` for N >= 2, each defaulting to the previous wave's value,
+startcoef2 to 1; indexed elements beyond ``waves`` are ignored with a warning), each with ``<savemotion>``;
+``<awas_zsurf>`` inside a ``<piston>``/``<piston_spectrum>``.  ``<piston_focused>``, ``<solitary>``, AWAS with
+solitary waves and second-order irregular generation are rejected with a located error.
 
 The paddle's boundary particles (``mkbound``) must be a moving mk whose ``<motion>`` is ``mvnull`` (as in
 DualSPHysics' wave cases): :func:`check_paddles` checks it against the case.
@@ -28,15 +31,19 @@ from sphlink.case.sections import located, read_table
 from sphlink.case.xmlread import XmlReader
 from sphlink.errors import CaseError
 
-__all__ = ["SaveMotion", "SaveSerie", "AwasDef", "SpectrumDef", "FileData", "PaddleDef", "read_wavepaddles",
-           "check_paddles", "PADDLE_KINDS", "SPECTRA", "DISCRETIZATIONS"]
+__all__ = ["SaveMotion", "SaveSerie", "AwasDef", "SpectrumDef", "FileData", "SolitaryWave", "SolitaryDef", "PaddleDef",
+           "read_wavepaddles", "check_paddles", "PADDLE_KINDS", "SPECTRA", "DISCRETIZATIONS", "SOLITARY_THEORIES"]
 
 #: Spectrum and discretisation names a ``*_spectrum`` paddle accepts (:mod:`sphlink.waves.spectra` implements them).
 SPECTRA = ("jonswap", "pierson-moskowitz")
 DISCRETIZATIONS = ("regular", "random", "stretched", "cosstretched")
-PADDLE_KINDS = ("piston", "flap", "piston_spectrum", "flap_spectrum")
-_UNSUPPORTED = {"piston_focused": "focused-wave generation", "solitary": "solitary waves",
-                "piston_solitary": "solitary waves"}
+PADDLE_KINDS = ("piston", "flap", "piston_spectrum", "flap_spectrum", "piston_solitary")
+_UNSUPPORTED = {"piston_focused": "focused-wave generation", "solitary": "solitary waves (use <piston_solitary>)"}
+#: ``<piston_solitary><theory value>``: 1 Rayleigh (Serre 1953), 2 Boussinesq (Goring 1978), 3 KdV.
+SOLITARY_THEORIES = {1: "Rayleigh", 2: "Boussinesq", 3: "KdV"}
+_SOLITARY = ("mkbound", "theory", "start", "depth", "pistondir", "durationcoef", "waveheight", "waves", "savemotion",
+             "awas_zsurf")
+_SOLITARY_INDEXED = ("startcoef", "durationcoef", "waveheight")
 _COMMON = ("mkbound", "start", "duration", "depth", "waveheight", "waveperiod", "gainstroke", "savemotion")
 _ALLOWED = {
     "piston": _COMMON + ("pistondir", "waveorder", "phase", "ramp", "usefiledata", "awas_zsurf"),
@@ -56,7 +63,8 @@ _AWAS = ("startawas", "swl", "elevation", "gaugex", "gaugey", "gaugezmin", "gaug
 class SaveMotion:
     """One ``<savemotion>``: a CSV of paddle motion and theoretical elevation/velocity at (xpos, zpos).
 
-    Regular paddles use ``periods``/``periodsteps``, spectra ``time``/``timedt`` (None: from TimeMax/TimeOut).
+    Regular paddles use ``periods``/``periodsteps``, spectra and solitary waves ``time``/``timedt`` (None: from
+    TimeMax/TimeOut).
     ``xpos`` [m] is the distance from the paddle, ``zpos`` [m] the depth below the still-water level (<= 0).
     """
 
@@ -118,6 +126,25 @@ class SpectrumDef:
 
 
 @dataclass(frozen=True)
+class SolitaryWave:
+    """One wave of a ``<piston_solitary>``: height H [m], ``durationcoef`` (× Goring's duration) and
+    ``startcoef`` (its motion starts startcoef × the previous wave's duration after the previous one's start;
+    unused for the first wave)."""
+
+    height: float
+    durationcoef: float = 1.0
+    startcoef: float = 1.0
+
+
+@dataclass(frozen=True)
+class SolitaryDef:
+    """``<piston_solitary>``: theory 1 (Rayleigh), 2 (Boussinesq) or 3 (KdV) and the waves, in order."""
+
+    theory: int
+    waves: tuple[SolitaryWave, ...]
+
+
+@dataclass(frozen=True)
 class FileData:
     """``<usefiledata file swlmod>``: paddle displacement (and elevation) from a table time [s], x [m] (, η [m])."""
 
@@ -135,6 +162,9 @@ class PaddleDef:
     Attributes (units): ``start``/``duration`` [s] (duration 0: to the end), ``depth`` [m], ``height`` H or
     Hs [m], ``period`` T or Tp [s], ``phase`` [rad] (the XML gives it in units of π), ``ramp`` [periods],
     ``direction`` unit vector of a piston, ``axis0``/``axis1`` [m] of a flap, ``hinge`` = variabledraft [m].
+    A ``piston_solitary`` has ``solitary`` set, ``height`` its first wave's height and ``period`` the nominal
+    duration of the first wave's motion (with g = 9.81 m/s²; the motion law recomputes it with the case's
+    gravity); its ``duration`` is 0 (the law ends the motion itself).
     """
 
     kind: str
@@ -158,6 +188,11 @@ class PaddleDef:
     savemotion: tuple[SaveMotion, ...] = ()
     awas: AwasDef | None = None
     awas_where: Located | None = field(default=None, compare=False)
+    solitary: SolitaryDef | None = None
+
+    @property
+    def is_solitary(self) -> bool:
+        return self.solitary is not None
 
     @property
     def is_flap(self) -> bool:
@@ -346,6 +381,88 @@ def _read_savemotion(r: XmlReader, el: etree._Element, spectrum: bool, depth: fl
     return SaveMotion(xpos, zpos, periods=r.number(el, "periods", None, positive=True), periodsteps=steps)
 
 
+def _nominal_solitary_duration(theory: int, height: float, depth: float, coef: float) -> float:
+    """Goring's duration 2(3.8 + H/d)/(kc) × coef with g = 9.81 (the formulas of sphlink.waves.theory)."""
+    g = 9.81
+    k = math.sqrt(3 * height / (4 * depth * depth * (depth + height))) if theory == 1 else math.sqrt(
+        3 * height / (4 * depth ** 3))
+    c = math.sqrt(g * depth) * (1 + 0.5 * height / depth) if theory == 3 else math.sqrt(g * (depth + height))
+    return coef * 2 * (3.8 + height / depth) / (k * c)
+
+
+def _read_solitary(r: XmlReader, el: etree._Element) -> PaddleDef:
+    """``<piston_solitary>`` (DualSPHysics' ``_FmtXML_WavePaddlesSolitary.xml``)."""
+    got: dict[str, etree._Element] = {}
+    indexed: dict[tuple[str, int], etree._Element] = {}
+    saves: list[etree._Element] = []
+    for ch in r.children(el):
+        tag = str(ch.tag)
+        base = tag.rstrip("0123456789")
+        num = tag[len(base):]
+        if tag == "savemotion":
+            saves.append(ch)
+            continue
+        if tag == "awas_zsurf":
+            raise r.error(ch, "AWAS (<awas_zsurf>) is not supported with solitary waves (<piston_solitary>) by "
+                              "this version")
+        if tag in _SOLITARY:
+            key: object = tag
+        elif base in _SOLITARY_INDEXED and num and not num.startswith("0") and int(num) >= 2:
+            key = (base, int(num))
+        else:
+            raise r.unknown(ch, _SOLITARY + tuple(f"{b}{i}" for b in _SOLITARY_INDEXED for i in (2, 3)))
+        if key in got or key in indexed:
+            raise r.error(ch, f"may appear only once inside <{el.tag}>")
+        if isinstance(key, tuple):
+            indexed[key] = ch
+        else:
+            got[tag] = ch
+    if "mkbound" not in got:
+        raise r.error(el, "missing required element <mkbound>")
+    mkbound = r.integer(got["mkbound"], "value", nonnegative=True)
+    for tag in ("depth", "waveheight"):
+        if tag not in got:
+            raise r.error(el, f"missing required element <{tag}>")
+    depth = r.value(got["depth"], positive=True)
+    theory = r.integer(got["theory"], "value") if "theory" in got else 2
+    if theory not in SOLITARY_THEORIES:
+        raise r.error(got["theory"], f"theory {theory} must be 1 (Rayleigh), 2 (Boussinesq) or 3 (KdV)")
+    start = r.value(got["start"], nonnegative=True) if "start" in got else 0.0
+    nwaves = r.integer(got["waves"], "value") if "waves" in got else 1
+    if nwaves < 1:
+        raise r.error(got["waves"], f"waves {nwaves} must be >= 1")
+    d = r.vec3(got["pistondir"]) if "pistondir" in got else (1.0, 0.0, 0.0)
+    n = math.sqrt(sum(c * c for c in d))
+    if not n > 0:
+        raise r.error(got["pistondir"], "pistondir must be a non-zero vector")
+
+    def height_of(e: etree._Element) -> float:
+        h = r.value(e, positive=True)
+        if not h < depth:
+            raise r.error(e, f"wave height {h:g} must be below the water depth {depth:g}")
+        return h
+
+    waves = [SolitaryWave(height_of(got["waveheight"]),
+                          r.value(got["durationcoef"], positive=True) if "durationcoef" in got else 1.0)]
+    for i in range(2, nwaves + 1):
+        prev = waves[-1]
+        sc = indexed.get(("startcoef", i))
+        dc = indexed.get(("durationcoef", i))
+        wh = indexed.get(("waveheight", i))
+        waves.append(SolitaryWave(height_of(wh) if wh is not None else prev.height,
+                                  r.value(dc, positive=True) if dc is not None else prev.durationcoef,
+                                  r.value(sc, positive=True) if sc is not None else (prev.startcoef if i > 2 else 1.0)))
+    for (base, i), e in sorted(indexed.items(), key=lambda kv: kv[0][1]):
+        if i > nwaves:
+            r.warn(e, f"<{base}{i}> refers to wave {i} but <waves> is {nwaves}: ignored")
+    sm = tuple(_read_savemotion(r, s, True, depth) for s in saves)
+    w0 = waves[0]
+    return PaddleDef(kind="piston_solitary", mkbound=mkbound, depth=depth, height=w0.height,
+                     period=_nominal_solitary_duration(theory, w0.height, depth, w0.durationcoef),
+                     where=located(r, got["mkbound"]), start=start, direction=(d[0] / n, d[1] / n, d[2] / n),
+                     savemotion=sm, solitary=SolitaryDef(theory, tuple(waves)))
+
+
 def read_wavepaddles(r: XmlReader, el: etree._Element) -> tuple[PaddleDef, ...]:
     """All active paddles of a ``<wavepaddles>`` element (CaseError, located, on any mistake)."""
     out: list[PaddleDef] = []
@@ -355,7 +472,7 @@ def read_wavepaddles(r: XmlReader, el: etree._Element) -> tuple[PaddleDef, ...]:
             raise r.error(ch, f"{_UNSUPPORTED[tag]} (<{tag}>) are not supported by this version")
         if tag == "awas_zsurf":
             raise r.error(ch, "<awas_zsurf> belongs inside the <piston> (or <piston_spectrum>) it corrects")
-        p = _read_paddle(r, ch)
+        p = _read_solitary(r, ch) if tag == "piston_solitary" else _read_paddle(r, ch)
         for q in out:
             if q.mkbound == p.mkbound:
                 raise r.error(r.child(ch, "mkbound"), f"mkbound {p.mkbound} is already driven by the <{q.kind}> "

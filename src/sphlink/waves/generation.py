@@ -12,6 +12,26 @@ Every law is a pure function of time, vectorised over a time array (seconds, abs
   ramp over ``ramptime`` seconds.
 * :class:`FilePaddle` (``<usefiledata>``): X(τ) linearly interpolated in the file's (time, displacement)
   table (held at its ends), velocity = slope of the table.
+* :class:`SolitaryPaddle` (``<piston_solitary>``): one or several solitary waves ``η = H sech²(k(x − ct))``
+  (k, c of the theory, :func:`sphlink.waves.theory.solitary_wavenumber_celerity`: 1 Rayleigh (Serre 1953)
+  ``k = √(3H/(4d²(d+H)))``, ``c = √(g(d+H))``; 2 Boussinesq (Goring 1978) ``k = √(3H/(4d³))``,
+  ``c = √(g(d+H))``; 3 first-order KdV ``k = √(3H/(4d³))``, ``c = √(gd)(1 + H/(2d))``).  The paddle moves
+  with the depth-averaged fluid velocity under the wave at its own position, ``dX/dt = u(η(X, t))``: Goring's
+  ``u = cη/(d+η)`` (the exact mass flux of a permanent wave) for Rayleigh and Boussinesq, the first-order
+  long-wave relation ``u = √(g/d)·η`` for KdV.  With the phase θ = k(c(t − t_c) − (X − X_c)) this integrates
+  in closed form, ``k(X − X_c) = F(θ)`` (``F = (H/d) tanh θ``, KdV: ``F = q atan(q tanh θ)``,
+  q = √(γ/(1−γ)), γ = (H/d)/(1 + H/(2d))), and the implicit relation ``θ + F(θ) = kc(t − t_c)`` is solved by
+  Newton's method (:func:`sphlink.waves.theory.solitary_phase`).  Full stroke 2F(∞)/k: Boussinesq
+  S = √(16Hd/3), Rayleigh √(16H(d+H)/3), KdV 2q·atan(q)/k (≈ 4 % more than Boussinesq at H/d = 0.2: the
+  linear velocity overestimates the mass flux).  Each motion lasts Goring's ``T = durationcoef · 2(3.8 +
+  H/d)/(kc)``; the crest leaves the paddle at mid-duration t_c = T/2 (X_c = the paddle's position then); the
+  displacement at the start of the motion (3·10⁻⁴ S at durationcoef 1) is subtracted, so the paddle starts
+  from its drawn position and ends displaced by ≈ S, where it stays.  Wave i (``waves`` > 1) starts at
+  s_i = s_{i−1} + startcoef_i·T_{i−1} (s₁ = start); the waves' displacements add up.  The theoretical
+  elevation is the sum of the waves' η, each leaving the paddle's position at its crest time; the fluid
+  velocity the long-wave (depth-uniform) u of each wave, summed, with w = 0.  Note: DualSPHysics' wave
+  library is closed source and cites Clamond & Germain (1999) for its KdV option; the KdV law here is the
+  first-order KdV wave driven by the first-order velocity described above, not a transcription of theirs.
 
 For a flap, X is the displacement at the still-water level; the flap angle is θ = atan(X/(d − l)), l the
 hinge height above the bottom (``variabledraft``).  After ``duration`` (if > 0) the paddle stays where it is.
@@ -27,7 +47,7 @@ from sphlink.case.wavepaddles import PaddleDef
 from sphlink.waves import theory
 from sphlink.waves.spectra import WaveComponents, discretize
 
-__all__ = ["PaddleLaw", "RegularPaddle", "SpectrumPaddle", "FilePaddle", "paddle_law"]
+__all__ = ["PaddleLaw", "RegularPaddle", "SpectrumPaddle", "FilePaddle", "SolitaryPaddle", "paddle_law"]
 
 
 class PaddleLaw:
@@ -256,8 +276,85 @@ class FilePaddle(PaddleLaw):
         return nan, nan
 
 
+class SolitaryPaddle(PaddleLaw):
+    """One or several solitary waves from a piston (``<piston_solitary>``; see the module docstring)."""
+
+    def __init__(self, defn: PaddleDef, g: float) -> None:
+        super().__init__(defn, g)
+        sd = defn.solitary
+        assert sd is not None
+        self.theory = sd.theory
+        d = defn.depth
+        self.heights = np.array([w.height for w in sd.waves])
+        kc = [theory.solitary_wavenumber_celerity(sd.theory, w.height, d, g) for w in sd.waves]
+        self.ks = np.array([k for k, _ in kc])  #: wavenumbers k_i [1/m]
+        self.cs = np.array([c for _, c in kc])  #: celerities c_i [m/s]
+        self.durations = np.array([theory.solitary_duration(sd.theory, w.height, d, g, w.durationcoef)
+                                   for w in sd.waves])  #: T_i [s]
+        starts = [0.0]
+        for i in range(1, len(sd.waves)):
+            starts.append(starts[-1] + sd.waves[i].startcoef * self.durations[i - 1])
+        self.starts = np.array(starts)  #: s_i − start [s]
+        self.fmax = np.array([float(theory.solitary_offset(sd.theory, np.array(np.inf), w.height, d))
+                              for w in sd.waves])
+        self.strokes = 2.0 * self.fmax / self.ks  #: full strokes 2F(∞)/k [m] (of an untruncated motion)
+        self.period = float(self.durations[0])  #: duration of the first wave's motion [s]
+        self.crest_times = self.starts + 0.5 * self.durations  #: t_c,i − start [s]
+        self._x0 = np.array([float(self._raw(i, np.zeros(1))[0][0]) for i in range(len(self.heights))])
+        # the paddle's position [m] (from its rest position) when each crest leaves it
+        self.crest_x = np.array([float(self._local(np.array([tc]))[0][0]) for tc in self.crest_times])
+
+    def _raw(self, i: int, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Wave i's untruncated trajectory Xr ∈ (0, S_i) and velocity at its local time τ (crest at T_i/2)."""
+        k, c, h = self.ks[i], self.cs[i], self.heights[i]
+        th = theory.solitary_phase(self.theory, k * c * (tau - 0.5 * self.durations[i]), h, self.depth)
+        x = (self.fmax[i] + theory.solitary_offset(self.theory, th, h, self.depth)) / k
+        v = theory.solitary_velocity(self.theory, h / np.cosh(np.clip(th, -350.0, 350.0)) ** 2, h, self.depth,
+                                     self.g)
+        return x, v
+
+    def _local(self, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        tau = np.asarray(tau, float)
+        x, v = np.zeros_like(tau), np.zeros_like(tau)
+        for i in range(len(self.heights)):
+            ti = np.clip(tau - self.starts[i], 0.0, self.durations[i])
+            xi, vi = self._raw(i, ti)
+            moving = (tau > self.starts[i]) & (tau < self.starts[i] + self.durations[i])
+            x = x + (xi - self._x0[i])
+            v = v + np.where(moving, vi, 0.0)
+        return x, v
+
+    def _phases(self, t: np.ndarray | float, x: float) -> np.ndarray:
+        tau = np.atleast_1d(np.asarray(t, float)) - self.defn.start
+        return self.ks * ((x - self.crest_x) - self.cs * (tau[:, None] - self.crest_times))
+
+    def elevation(self, t: np.ndarray | float, x: float, order: int | None = None) -> np.ndarray:
+        """Σ H_i sech²(k_i(x − X_c,i − c_i(t − t_c,i))): each wave leaves the paddle's position X_c,i at its
+        crest time t_c,i = s_i + T_i/2 (x from the paddle's rest position)."""
+        th = self._phases(t, x)
+        return (self.heights / np.cosh(np.clip(th, -350.0, 350.0)) ** 2).sum(axis=1)
+
+    def orbital_velocity(self, t: np.ndarray | float, x: float, z: float) -> tuple[np.ndarray, np.ndarray]:
+        """Long-wave (depth-uniform) horizontal velocity, summed over the waves; vertical velocity 0."""
+        th = self._phases(t, x)
+        eta = self.heights / np.cosh(np.clip(th, -350.0, 350.0)) ** 2
+        u = sum(theory.solitary_velocity(self.theory, eta[:, i], h, self.depth, self.g)
+                for i, h in enumerate(self.heights))
+        return np.asarray(u), np.zeros(th.shape[0])
+
+    @property
+    def omega_ref(self) -> float:
+        """2π/T₁, T₁ the duration of the first wave's motion."""
+        return 2.0 * math.pi / self.period
+
+    def ramp_factor(self, t: np.ndarray | float) -> np.ndarray:
+        return np.where(np.asarray(t, float) - self.defn.start > 0, 1.0, 0.0)
+
+
 def paddle_law(defn: PaddleDef, g: float) -> PaddleLaw:
     """The motion law of a paddle definition, for gravity ``g`` [m/s²]."""
+    if defn.solitary is not None:
+        return SolitaryPaddle(defn, g)
     if defn.filedata is not None:
         return FilePaddle(defn, g)
     if defn.is_spectrum:

@@ -4,6 +4,16 @@ The ``<special><wavepaddles>`` XML is read by :mod:`sphlink.case` (the only pack
 these frozen dataclasses; :mod:`sphlink.waves` only uses them.
 """
 
-from sphlink.case.wavepaddles import AwasDef, FileData, PaddleDef, SaveMotion, SaveSerie, SpectrumDef
+from sphlink.case.wavepaddles import (
+    AwasDef,
+    FileData,
+    PaddleDef,
+    SaveMotion,
+    SaveSerie,
+    SolitaryDef,
+    SolitaryWave,
+    SpectrumDef,
+)
 
-__all__ = ["SaveMotion", "SaveSerie", "AwasDef", "SpectrumDef", "FileData", "PaddleDef"]
+__all__ = ["SaveMotion", "SaveSerie", "AwasDef", "SpectrumDef", "FileData", "PaddleDef", "SolitaryDef",
+           "SolitaryWave"]

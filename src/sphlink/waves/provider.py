@@ -10,7 +10,9 @@ step's motion before it moves anything) and adds the correction.
 CSV outputs (``,`` separated, written atomically) in the run folder:
 
 * ``WavePaddle_mk<M>_motion<i>.csv`` per ``<savemotion>``: time, paddle displacement (flap: at the SWL) and
-  velocity, flap angle, theoretical elevation at ``xpos`` and fluid velocity at (``xpos``, ``zpos``);
+  velocity, flap angle, theoretical elevation at ``xpos`` and fluid velocity at (``xpos``, ``zpos``) (regular
+  waves: ``periods`` × ``periodsteps``; spectra and solitary waves: ``time`` [s] every ``timedt`` [s], by
+  default TimeMax every TimeOut);
 * ``WavePaddle_mk<M>_serie<i>.csv`` per ``<saveserie>`` (irregular): time, displacement, velocity, elevation;
 * ``WavePaddle_mk<M>_seriewaves<i>.csv`` per ``<saveseriewaves>``: the individual waves (zero up-crossing) of
   the theoretical elevation at ``xpos``: start time, period, height;
@@ -146,7 +148,7 @@ class WaveMotion:
         for p in self.paddles:
             d, law = p.defn, p.law
             for i, sm in enumerate(d.savemotion):
-                if d.is_spectrum:
+                if d.is_spectrum or d.is_solitary:
                     dur = sm.time if sm.time is not None else tmax
                     step = sm.timedt if sm.timedt is not None else tout
                 else:

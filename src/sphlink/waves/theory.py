@@ -21,6 +21,12 @@ flap, measured at the still-water level) [m].
   it, so the paddle generates a Stokes second-order wave
   ``η = H/2 cos θ + H²k/16 · cosh kd (2 + cosh 2kd)/sinh³ kd · cos 2θ``, ``θ = ωt − kx + φ``.
 
+* Solitary waves (``<piston_solitary>``): ``η = H sech²(k(x − ct))`` with k, c of Rayleigh (Serre 1953),
+  Boussinesq (Goring 1978) or first-order KdV (:func:`solitary_wavenumber_celerity`); Goring's paddle law
+  ``dX/dt = u(η(X, t))`` integrated in closed form in the wave phase (:func:`solitary_offset`,
+  :func:`solitary_phase`), stroke :func:`solitary_stroke` (Boussinesq: √(16Hd/3)) and duration
+  :func:`solitary_duration` ``2(3.8 + H/d)/(kc)`` (see :mod:`sphlink.waves.generation`).
+
 Sign convention: the paddle displacement is ``+S/2 sin(ωt + φ)`` along its direction and the
 elevation at the paddle (x = 0) is ``+H/2 cos(ωt + φ)``: the crest leaves when the paddle moves fastest
 forward.
@@ -33,7 +39,9 @@ import math
 import numpy as np
 
 __all__ = ["GRAVITY", "wavenumber", "wavelength", "piston_transfer", "flap_transfer", "paddle_transfer",
-           "madsen_second_order", "stokes2_bound_amplitude", "group_velocity", "elevation"]
+           "madsen_second_order", "stokes2_bound_amplitude", "group_velocity", "elevation", "SOLITARY_THEORIES",
+           "solitary_wavenumber_celerity", "solitary_duration", "solitary_offset", "solitary_stroke", "solitary_phase",
+           "solitary_velocity"]
 
 GRAVITY = 9.81  #: default gravity [m/s²] (the case's |gravity| is used when a case is run)
 
@@ -153,3 +161,106 @@ def elevation(t: np.ndarray | float, x: float, height: float, period: float, dep
     elif order != 1:
         raise ValueError(f"order must be 1 or 2, got {order!r}")
     return eta
+
+
+# ---------------------------------------------------------------------------------------------------- solitary waves
+#: ``<piston_solitary><theory value>`` → name.
+SOLITARY_THEORIES = {1: "rayleigh", 2: "boussinesq", 3: "kdv"}
+_SOLITARY_TAIL = 3.8  # Goring (1978): the motion spans 2(3.8 + H/d)/(kc) [s]
+
+
+def _solitary_theory(theory: int) -> int:
+    if theory not in SOLITARY_THEORIES:
+        raise ValueError(f"solitary theory {theory!r} must be 1 (Rayleigh), 2 (Boussinesq) or 3 (KdV)")
+    return theory
+
+
+def solitary_wavenumber_celerity(theory: int, height: float, depth: float, g: float = GRAVITY) -> tuple[float, float]:
+    """Wavenumber k [1/m] and celerity c [m/s] of a solitary wave η = H sech²(k(x − ct)).
+
+    * 1 Rayleigh (Serre 1953): ``k = √(3H/(4d²(d+H)))``, ``c = √(g(d+H))``;
+    * 2 Boussinesq (Goring 1978): ``k = √(3H/(4d³))``, ``c = √(g(d+H))``;
+    * 3 KdV (first order): ``k = √(3H/(4d³))``, ``c = √(gd)·(1 + H/(2d))``.
+    """
+    _solitary_theory(theory)
+    if not height > 0 or not depth > 0 or not height < depth:
+        raise ValueError(f"solitary wave: height {height!r} and depth {depth!r} must satisfy 0 < H < d")
+    if theory == 1:
+        return math.sqrt(3.0 * height / (4.0 * depth * depth * (depth + height))), math.sqrt(g * (depth + height))
+    k = math.sqrt(3.0 * height / (4.0 * depth ** 3))
+    if theory == 2:
+        return k, math.sqrt(g * (depth + height))
+    return k, math.sqrt(g * depth) * (1.0 + 0.5 * height / depth)
+
+
+def solitary_duration(theory: int, height: float, depth: float, g: float = GRAVITY, coef: float = 1.0) -> float:
+    """Duration [s] of the paddle motion that generates one solitary wave: ``coef · 2(3.8 + H/d)/(kc)``
+    (Goring 1978; ``coef`` = ``durationcoef``)."""
+    k, c = solitary_wavenumber_celerity(theory, height, depth, g)
+    return coef * 2.0 * (_SOLITARY_TAIL + height / depth) / (k * c)
+
+
+def _kdv_q(height: float, depth: float) -> float:
+    gam = (height / depth) / (1.0 + 0.5 * height / depth)  # u/c at the crest of the first-order KdV wave
+    return math.sqrt(gam / (1.0 - gam))
+
+
+def solitary_offset(theory: int, theta: np.ndarray, height: float, depth: float) -> np.ndarray:
+    """F(θ) = k·(X − X_c): the paddle position relative to its position X_c when the crest leaves it, as a
+    function of the wave phase θ = k(c(t − t_c) − (X − X_c)) at the paddle (see :func:`solitary_phase`).
+
+    Rayleigh and Boussinesq (paddle velocity = depth-averaged velocity u = cη/(d+η)): ``F = (H/d) tanh θ``;
+    KdV (u = √(g/d) η): ``F = q atan(q tanh θ)``, ``q = √(γ/(1−γ))``, ``γ = (H/d)/(1 + H/(2d))``."""
+    th = np.tanh(np.asarray(theta, float))
+    if _solitary_theory(theory) == 3:
+        q = _kdv_q(height, depth)
+        return q * np.arctan(q * th)
+    return height / depth * th
+
+
+def _offset_slope(theory: int, theta: np.ndarray, height: float, depth: float) -> np.ndarray:
+    s = 1.0 / np.cosh(np.clip(theta, -350.0, 350.0)) ** 2
+    if theory == 3:
+        gam = (height / depth) / (1.0 + 0.5 * height / depth)
+        return gam * s / (1.0 - gam * s)
+    return height / depth * s
+
+
+def solitary_stroke(theory: int, height: float, depth: float, g: float = GRAVITY) -> float:
+    """Total paddle stroke [m] of one solitary wave, 2·F(∞)/k: Boussinesq ``√(16Hd/3)``, Rayleigh
+    ``√(16H(d+H)/3)``, KdV ``2q atan(q)/k``."""
+    k, _ = solitary_wavenumber_celerity(theory, height, depth, g)
+    return 2.0 * float(solitary_offset(theory, np.array(np.inf), height, depth)) / k
+
+
+def solitary_phase(theory: int, a: np.ndarray | float, height: float, depth: float) -> np.ndarray:
+    """Solve ``θ + F(θ) = a`` (a = kc(t − t_c)) for the phase θ at the moving paddle (vectorised, safeguarded
+    Newton in the bracket ``[a − F(∞), a + F(∞)]``, to machine precision)."""
+    a = np.atleast_1d(np.asarray(a, float)).copy()
+    fmax = float(solitary_offset(theory, np.array(np.inf), height, depth))
+    lo, hi = a - fmax, a + fmax
+    th = a / (1.0 + float(_offset_slope(theory, np.zeros(1), height, depth)[0]))
+    th = np.clip(th, lo, hi)
+    for _ in range(100):
+        f = th + solitary_offset(theory, th, height, depth) - a
+        lo = np.where(f < 0, th, lo)
+        hi = np.where(f > 0, th, hi)
+        step = f / (1.0 + _offset_slope(theory, th, height, depth))
+        new = th - step
+        out = (new <= lo) | (new >= hi)
+        new = np.where(out, 0.5 * (lo + hi), new)
+        done = np.abs(new - th) <= 4.0 * np.finfo(float).eps * np.maximum(1.0, np.abs(th))
+        th = new
+        if np.all(done):
+            break
+    return th
+
+
+def solitary_velocity(theory: int, eta: np.ndarray, height: float, depth: float, g: float = GRAVITY) -> np.ndarray:
+    """Depth-averaged horizontal velocity [m/s] under a solitary wave of elevation η [m]: ``cη/(d+η)``
+    (Rayleigh, Boussinesq: mass conservation of a permanent wave) or ``√(g/d)·η`` (KdV, first order)."""
+    eta = np.asarray(eta, float)
+    if _solitary_theory(theory) == 3:
+        return math.sqrt(g / depth) * eta
+    _, c = solitary_wavenumber_celerity(theory, height, depth, g)
+    return c * eta / (depth + eta)

@@ -271,6 +271,105 @@ def measure(rundir: Path, points_file: Path | None, line: str | None, spacing: f
         write_text_atomic(outfile, text)
 
 
+def _post_errors(fn: Callable[..., Any]) -> Callable[..., Any]:
+    """Post-processing commands: a missing file or an impossible selection in a run folder is a user error
+    (one line, exit 2), not a traceback."""
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(*args, **kwargs)
+        except (FileNotFoundError, ValueError, KeyError) as exc:
+            rundir = kwargs.get("rundir")
+            raise CaseError(str(exc).strip("'\""), file=str(rundir) if rundir is not None else None) from None
+
+    return wrapper
+
+
+def _ints(text: str | None) -> list[int] | None:
+    """``"10,11"`` -> [10, 11] (None stays None); a bad list is a user error."""
+    if text is None:
+        return None
+    try:
+        return [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise click.BadParameter(f"{text!r} is not a comma-separated list of integers") from None
+
+
+@cli.command()
+@click.argument("rundir", type=click.Path(file_okay=False, exists=True, path_type=Path))
+@click.option("--mk", "mk", type=str, default=None, help="mk values of the particles, e.g. 10 or 10,11 (-onlymk)")
+@click.option("--mkbound", type=str, default=None, help="mkbound values instead (e.g. a floating body)")
+@click.option("--onlypos", type=float, nargs=6, default=None,
+              help="xmin ymin zmin xmax ymax zmax [m]: only particles in this box")
+@click.option("--point", type=str, default=None,
+              help="moment point x,y,z [m] or 'body' (default: the particles' centre)")
+@click.option("--method", type=click.Choice(["auto", "solver", "pairwise", "pressure"]), default="auto",
+              show_default=True, help="solver: the solver's own accelerations; pairwise: pressure + viscosity "
+              "from the fluid neighbours; pressure: the pressure term only")
+@click.option("--no-viscosity", is_flag=True, help="pairwise: pressure term only")
+@click.option("--case", type=click.Path(dir_okay=False, exists=True, path_type=Path), default=None,
+              help="the case file (default: the one in run_info.json)")
+@click.option("--first", type=int, default=None, help="first output number")
+@click.option("--last", type=int, default=None, help="last output number")
+@click.option("--threads", type=int, default=None, help="CPU threads")
+@click.option("-o", "--out", "outfile", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="CSV file (default RUNDIR/Forces.csv)")
+@click.option("--no-progress", is_flag=True)
+@_user_errors
+@_post_errors
+def forces(rundir: Path, mk: str | None, mkbound: str | None, onlypos: Any, point: str | None, method: str,
+           no_viscosity: bool, case: Path | None, first: int | None, last: int | None, threads: int | None,
+           outfile: Path | None, no_progress: bool) -> None:
+    """Force and moment of the fluid on boundary or floating particles at each output (like ComputeForces)."""
+    from sphlink.post.forces import compute_forces, write_forces_csv
+
+    pt = point if point in (None, "body") else [float(v) for v in point.split(",")]
+    r = compute_forces(rundir, mk=_ints(mk), mkbound=_ints(mkbound), onlypos=onlypos or None, point=pt,
+                       method=method, viscosity=not no_viscosity, case=case, first=first, last=last, threads=threads,
+                       progress=not no_progress)
+    click.echo(str(write_forces_csv(r, outfile or rundir / "Forces.csv")))
+
+
+@cli.command()
+@click.argument("rundir", type=click.Path(file_okay=False, exists=True, path_type=Path))
+@click.option("--onlymk", "mkbound", type=str, default=None, help="mkbound of the bodies, e.g. 1,2 (default all)")
+@click.option("--savedata", "name", type=str, default="FloatingMotion", show_default=True, help="file name prefix")
+@click.option("-o", "--out", "outdir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="folder (default RUNDIR)")
+@click.option("--savemotion/--no-savemotion", default=True, show_default=True,
+              help="motion columns as well as the loads")
+@click.option("--first", type=int, default=None, help="first output number")
+@click.option("--last", type=int, default=None, help="last output number")
+@_user_errors
+@_post_errors
+def floatinfo(rundir: Path, mkbound: str | None, name: str, outdir: Path | None, savemotion: bool,
+              first: int | None, last: int | None) -> None:
+    """Centre, velocity, angles and loads of each floating body per output (like FloatingInfo)."""
+    from sphlink.post.floatinfo import floating_info, write_floating_info
+
+    info = floating_info(rundir, _ints(mkbound), first=first, last=last)
+    for p in write_floating_info(info, outdir or rundir, name=name, motion=savemotion):
+        click.echo(str(p))
+
+
+@cli.command()
+@click.argument("rundir", type=click.Path(file_okay=False, exists=True, path_type=Path))
+@click.option("-o", "--out", "outdir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="folder (default RUNDIR/plots)")
+@click.option("--pdf", is_flag=True, help="also write PDF")
+@click.option("--show", is_flag=True, help="open the figures in a window")
+@click.option("--no-energy", is_flag=True, help="skip the fluid-energy plot (reads every particle file)")
+@click.option("--no-progress", is_flag=True)
+@_user_errors
+@_post_errors
+def plot(rundir: Path, outdir: Path | None, pdf: bool, show: bool, no_energy: bool, no_progress: bool) -> None:
+    """PNG plots of a run: dt and particles, energy, floating bodies, link forces, gauges."""
+    from sphlink.post.plot import plot_run
+
+    for p in plot_run(rundir, outdir, pdf=pdf, show=show, energy=not no_energy, progress=not no_progress):
+        click.echo(str(p))
+
+
 def _json_default(o: Any) -> Any:
     if isinstance(o, np.ndarray):
         return o.tolist()

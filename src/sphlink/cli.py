@@ -370,6 +370,119 @@ def plot(rundir: Path, outdir: Path | None, pdf: bool, show: bool, no_energy: bo
         click.echo(str(p))
 
 
+_rundir_arg = click.argument("rundir", type=click.Path(file_okay=False, exists=True, path_type=Path))
+_first_opt = click.option("--first", type=int, default=None, help="first output number XXXX to process")
+_last_opt = click.option("--last", type=int, default=None, help="last output number XXXX to process")
+_progress_opt = click.option("--no-progress", is_flag=True, help="no progress bar")
+
+
+@cli.command()
+@_rundir_arg
+@click.option("-o", "--out", "outdir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="folder of Surface_XXXX.vtp + Surface.pvd (default RUNDIR/surface)")
+@click.option("--name", default="Surface", show_default=True, help="file name prefix")
+@click.option("--mk", "onlymk", default=None, help="only these mk, e.g. 1,3-5 (IsoSurface -onlymk)")
+@click.option("--type", "onlytype", default=None,
+              help="particle types: names (fluid, floating, ...) or +/- changes of the preselected fluid")
+@click.option("--box", "onlypos", default=None, help="only particles in xmin:ymin:zmin:xmax:ymax:zmax")
+@click.option("--distnode-dp", type=float, default=0.5, show_default=True, help="node spacing / dp")
+@click.option("--distnode", type=float, default=None, help="node spacing [m] (overrides --distnode-dp)")
+@click.option("--var", type=click.Choice(["mass", "kernelsum"]), default="mass", show_default=True,
+              help="field of the isosurface")
+@click.option("--coef", type=float, default=0.5, show_default=True,
+              help="level = coef x massfluid (mass) or coef (kernelsum)")
+@click.option("--level", type=float, default=None, help="absolute level (kg for mass; overrides --coef)")
+@click.option("--limits", "iso_limits", default=None,
+              help="grid limits xmin:ymin:zmin:xmax:ymax:zmax (the surface is capped there)")
+@click.option("--vars", "vars_", default="vel", show_default=True,
+              help="vertex data: comma list of vel, rhop, press ('' for none)")
+@_first_opt
+@_last_opt
+@_progress_opt
+@_user_errors
+@_post_errors
+def isosurface(rundir, outdir, name, onlymk, onlytype, onlypos, distnode_dp, distnode, var, coef, level,
+               iso_limits, vars_, first, last, no_progress):
+    """Free-surface mesh of every output of RUNDIR (marching cubes; lines in 2-D), like DualSPHysics' IsoSurface."""
+    from sphlink.post.isosurface import isosurface as run_iso
+    from sphlink.post.isosurface import surface_table
+
+    surfaces = run_iso(rundir, outdir, name=name, first=first, last=last, onlymk=onlymk, onlytype=onlytype,
+                       onlypos=onlypos, distnode_dp=distnode_dp, distnode=distnode, var=var, coef=coef,
+                       level=level, iso_limits=iso_limits, vars=[v for v in vars_.split(",") if v.strip()],
+                       progress=not no_progress)
+    table = surface_table(surfaces, frame=False)
+    where = outdir if outdir is not None else rundir / "surface"
+    click.echo(f"{len(surfaces)} surfaces in {where} ({name}_XXXX.vtp, {name}.pvd); "
+               f"closed: {int(table['watertight'].sum())}/{len(surfaces)}")
+
+
+@cli.command()
+@_rundir_arg
+@click.option("-o", "--out", "outdir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="output folder (default RUNDIR/partvtk)")
+@click.option("--name", default="Part", show_default=True, help="file name prefix: NAME_XXXX.vtu + NAME.pvd")
+@click.option("--csv", "as_csv", is_flag=True, help="write NAME_XXXX.csv (DualSPHysics columns) instead of .vtu")
+@click.option("--csvsep", type=click.IntRange(0, 1), default=0, show_default=True, help="0: ';'  1: ','")
+@click.option("--mk", "onlymk", default=None, help="only these mk, e.g. 11,13-15 (PartVTK -onlymk)")
+@click.option("--type", "onlytype", default=None,
+              help="types: names (fluid, bound, fixed, moving, floating) or +/- changes of 'all', e.g. -bound")
+@click.option("--box", "onlypos", default=None, help="only particles in xmin:ymin:zmin:xmax:ymax:zmax")
+@click.option("--id", "onlyid", default=None, help="only these particle ids, e.g. 0-99")
+@click.option("--vel", "onlyvel", default=None, help="vmin:vmax, only particles with speed in [vmin, vmax] m/s")
+@click.option("--vars", "vars_", default=None,
+              help="variables: names (idp,vel,rhop,press,mass,vol,type,mk) or +/- changes of idp,vel,rhop,press,type")
+@_first_opt
+@_last_opt
+@_progress_opt
+@_user_errors
+@_post_errors
+def partvtk(rundir, outdir, name, as_csv, csvsep, onlymk, onlytype, onlypos, onlyid, onlyvel, vars_, first, last,
+            no_progress):
+    """Filtered particles of every output of RUNDIR (.vtu + .pvd or .csv), like DualSPHysics' PartVTK."""
+    from sphlink.post.partvtk import partvtk as run_partvtk
+
+    vel = None
+    if onlyvel is not None:
+        try:
+            vel = [float(v) for v in onlyvel.split(":")]
+            assert len(vel) == 2
+        except (ValueError, AssertionError):
+            raise CaseError(f"--vel '{onlyvel}': expected vmin:vmax") from None
+    table = run_partvtk(rundir, outdir, name=name, fmt="csv" if as_csv else "vtu", onlymk=onlymk,
+                        onlytype=onlytype, onlypos=onlypos, onlyid=onlyid, onlyvel=vel, vars=vars_, first=first,
+                        last=last, csvsep=csvsep, progress=not no_progress, frame=False)
+    where = outdir if outdir is not None else rundir / "partvtk"
+    counts = table["count"]
+    click.echo(f"{len(counts)} files in {where}; particles kept: {counts.min() if len(counts) else 0}"
+               f"-{counts.max() if len(counts) else 0}")
+
+
+@cli.command()
+@_rundir_arg
+@click.option("--box", "boxes", multiple=True, required=True,
+              help="name:xmin,ymin,zmin:xmax,ymax,zmax (repeat for several boxes)")
+@click.option("-o", "--out", "outfile", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="CSV file (default RUNDIR/FlowBoxes.csv)")
+@click.option("--type", "onlytype", default=None, help="particle types counted (default fluid)")
+@click.option("--mk", "onlymk", default=None, help="only these mk")
+@click.option("--units", type=click.Choice(["m3/s", "l/s"]), default="m3/s", show_default=True)
+@click.option("--csvsep", type=click.IntRange(0, 1), default=0, show_default=True, help="0: ';'  1: ','")
+@_first_opt
+@_last_opt
+@_progress_opt
+@_user_errors
+@_post_errors
+def flow(rundir, boxes, outfile, onlytype, onlymk, units, csvsep, first, last, no_progress):
+    """Particle counts, in/out counts, volume and flow rates through boxes over the outputs of RUNDIR (FlowTool)."""
+    from sphlink.post.flow import flow as run_flow
+
+    outfile = outfile if outfile is not None else rundir / "FlowBoxes.csv"
+    run_flow(rundir, list(boxes), csv=outfile, onlytype=onlytype, onlymk=onlymk, first=first, last=last,
+             units=units, csvsep=csvsep, progress=not no_progress, frame=False)
+    click.echo(f"flow through {len(boxes)} box(es): {outfile}")
+
+
 def _json_default(o: Any) -> Any:
     if isinstance(o, np.ndarray):
         return o.tolist()

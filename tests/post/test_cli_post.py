@@ -52,3 +52,21 @@ def test_post_command_errors_are_one_line(run_dir, args, message):
                                                                             else []))
     assert res.exit_code == 2, res.output
     assert message in res.output and "Traceback" not in res.output
+
+
+def test_isosurface_partvtk_and_flow_commands(run_dir):
+    runner = CliRunner()
+    res = runner.invoke(cli, ["isosurface", str(run_dir), "--no-progress"])
+    assert res.exit_code == 0, res.output
+    assert "closed: 4/4" in res.output
+    surface = run_dir / "surface"
+    assert len(list(surface.glob("Surface_*.vtp"))) == 4 and (surface / "Surface.pvd").exists()
+    res = runner.invoke(cli, ["partvtk", str(run_dir), "--type", "floating", "--csv", "--no-progress"])
+    assert res.exit_code == 0, res.output
+    rows = (run_dir / "partvtk" / "Part_0000.csv").read_text().splitlines()
+    assert rows[0].startswith("Pos.x") and len(rows) > 1
+    res = runner.invoke(cli, ["flow", str(run_dir), "--box", "all:-1,-1,-1:3,1,2", "--no-progress"])
+    assert res.exit_code == 0, res.output
+    assert (run_dir / "FlowBoxes.csv").exists()
+    res = runner.invoke(cli, ["flow", str(run_dir), "--box", "bad", "--no-progress"])
+    assert res.exit_code == 2 and "Traceback" not in res.output, res.output

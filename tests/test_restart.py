@@ -131,7 +131,8 @@ def test_sigterm_leaves_a_checkpoint_and_the_restart_matches(tmp_path):
     sphlink_run(AWAS, leg, "--restart")
     assert_same_outputs(full, leg)
     assert_same_state(full, leg)
-    assert (full / "WavePaddle_mk10_awas.csv").stat().st_size > 1000  # AWAS ran and wrote its samples
+    rows = (full / "WavePaddle_mk10_awas.csv").read_text().splitlines()
+    assert len(rows) >= 2 + 5  # AWAS ran (from 0.1 s) and wrote a row per output (savedata 1: "by part")
 
 
 @pytest.fixture(scope="module")

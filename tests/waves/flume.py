@@ -161,7 +161,7 @@ AWAS = """                    <awas_zsurf>
                         <gaugezmin value="0.1" />
                         <gaugezmax value="0.4" />
                         <gaugedp value="0.25" />
-                        <savedata value="1" />
+                        <savedata value="3" comment="by step: the diagnostics read every evaluation" />
                         <limitace value="2.0" />
                         <correction coefstroke="1.8" coefperiod="1.0" powerfunc="3.0" />
                     </awas_zsurf>

@@ -251,7 +251,7 @@ def test_awas_delays_the_gauge_signal_to_the_paddle_face():
     # the gauge's own signal leads by k·x_g = 0.31 rad: an error of 2 sin(k x_g / 2) = 31 % of the amplitude
     lead = -a.gain * amp * np.cos(w * ts + k * 0.1 + ph)
     assert np.max(np.abs(lead[late] - ideal[late])) > 0.3 * amp_u
-    rows = a.samples
+    rows = [a.last]
     assert rows[-1].eta_reflected == pytest.approx(amp * math.cos(w * ts[-1] + k * 0.1 + ph), abs=1e-12)
     assert rows[-1].eta_reflected_paddle == pytest.approx(amp * math.cos(w * ts[-1] + ph), abs=1e-5 * amp)
 

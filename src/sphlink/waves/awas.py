@@ -113,20 +113,28 @@ class Awas:
         self.u = 0.0  #: correction velocity of the last step [m/s]
         self.u_abs = 0.0  #: its rate-limited absorption part −(ω/m₁) η_R, without the drift correction [m/s]
         self.x = 0.0  #: accumulated correction displacement [m]
-        self.samples: list[AwasSample] = []
+        self.samples: list[AwasSample] = []  #: the rows of the AWAS CSV (savedata 1/2: one per output; 3: per step)
+        self.last: AwasSample | None = None  #: the last evaluation
 
     def state_dict(self) -> dict[str, np.ndarray]:
         """The controller's state (a checkpoint): velocities, displacement, the gauge history the delayed
         reflection is read from, and the samples written to the AWAS CSV."""
         rows = np.array([astuple(a) for a in self.samples], float).reshape(-1, len(fields(AwasSample)))
-        return {"u": np.asarray(self.u), "u_abs": np.asarray(self.u_abs), "x": np.asarray(self.x),
-                "hist_t": np.array(self._hist_t, float), "hist_r": np.array(self._hist_r, float), "samples": rows}
+        d = {"u": np.asarray(self.u), "u_abs": np.asarray(self.u_abs), "x": np.asarray(self.x),
+             "hist_t": np.array(self._hist_t, float), "hist_r": np.array(self._hist_r, float), "samples": rows}
+        if self.last is not None:
+            d["last"] = np.array(astuple(self.last), float)
+            d["last_is_row"] = np.asarray(bool(self.samples) and self.samples[-1] is self.last)
+        return d
 
     def load_state_dict(self, d: dict[str, np.ndarray]) -> None:
         self.u, self.u_abs, self.x = float(d["u"]), float(d["u_abs"]), float(d["x"])
         self._hist_t = [float(v) for v in d["hist_t"]]
         self._hist_r = [float(v) for v in d["hist_r"]]
         self.samples = [AwasSample(*(float(v) for v in row)) for row in d["samples"]]
+        self.last = AwasSample(*(float(v) for v in d["last"])) if "last" in d else None
+        if self.last is not None and bool(d["last_is_row"]):
+            self.last = self.samples[-1]
 
     def measure(self, pos: np.ndarray, rho: np.ndarray, mass: np.ndarray, fluid: np.ndarray,
                 paddle_x: float) -> float:
@@ -169,8 +177,16 @@ class Awas:
         self.u = u_new
         dx = u_new * dt
         self.x += dx
-        self.samples.append(AwasSample(t, eta_measured, target, refl, u_new, self.x, refl_face))
+        self.last = AwasSample(t, eta_measured, target, refl, u_new, self.x, refl_face)
+        if self.defn.savedata >= 3:  # "by step": every evaluation goes to the CSV
+            self.samples.append(self.last)
         return dx
+
+    def record_output(self) -> None:
+        """``savedata`` 1/2 ("by part"): the last evaluation goes to the CSV (once) at each output."""
+        if self.last is not None and 0 < self.defn.savedata < 3 and (not self.samples
+                                                                     or self.samples[-1] is not self.last):
+            self.samples.append(self.last)
 
     def drift_velocity(self) -> float:
         """The ``<correction>`` term [m/s] (subtracted from the absorption velocity) for the current X_c."""

@@ -184,9 +184,13 @@ class WaveMotion:
         return files
 
     def write_outputs(self, outdir: str | Path) -> None:
-        """Rewrite the AWAS CSVs (``savedata`` > 0) with the samples so far."""
+        """Rewrite the AWAS CSVs (``savedata`` > 0) with the samples so far (``savedata`` 1/2: one row per output, the
+        last evaluation; 3: every step)."""
         for p in self.paddles:
-            if p.awas is None or p.awas.defn.savedata <= 0 or not p.awas.samples:
+            if p.awas is None or p.awas.defn.savedata <= 0:
+                continue
+            p.awas.record_output()
+            if not p.awas.samples:
                 continue
             s = p.awas.samples
             _write_csv(Path(outdir) / f"WavePaddle_mk{p.defn.mkbound}_awas.csv",

@@ -40,6 +40,7 @@ def test_gauges_are_read_with_defaults_and_overrides():
     assert g.default.computedt == 0.01 and g.default.output is True and g.default.outputdt == 0.02
     vel, swl, maxz, force, mesh = g.gauges
     assert isinstance(vel, VelocityGauge) and vel.point == (0.5, 0.0, 0.1) and vel.timing.computedt == 0.01
+    assert vel.timing.savevtkpart is True and swl.timing.savevtkpart is None
     assert isinstance(swl, SwlGauge) and swl.pointdp_coef == 0.5 and swl.masslimit is None
     assert isinstance(maxz, MaxZGauge) and maxz.distlimit == 2.0 and maxz.distlimit_unit == "dp"
     assert isinstance(force, ForceGauge) and force.mkbound == 0 and force.timing.computedt == 0.0
@@ -141,6 +142,10 @@ def test_gauge_values_equal_measure_on_the_written_outputs(dambreak_run):
         z = pos[near, 2].max() if near.any() else info.get("zmin", maxz[0, 1])
         assert maxz[k, 1] == pytest.approx(z, abs=2e-6), k
     assert moving >= 3  # the surge passes the velocity gauge
+    # savevtkpart: the velocity gauge's point and value at every output, as the CSV rows
+    for k in (1, 3):
+        g = read_particles(out / "gaugesvtks" / f"GaugesVel_V1_{k:04d}.vtu")
+        assert np.allclose(g["pos"], [[0.5, 0.0, 0.1]]) and np.allclose(g["Vel"][0], vel[k, 1:4], rtol=1e-5, atol=1e-6)
     assert np.any(maxz[:, 1] > 0.1) and np.any(maxz[:, 1] < 0)  # dry, then reached by the front
 
 

@@ -91,8 +91,8 @@ class GaugeSystem:
         gauges: the case's ``<gauges>`` block.
         constants: :class:`GaugeConstants` of the run.
         tout, tmax: the run's output interval and end time [s] (the timing defaults).
-        targets: for force gauges, the particle mk of each mkbound and whether it is a fixed or moving
-            boundary: ``targets(mkbound) -> (mk, ok)``.
+        targets: for force gauges, the particle mk of each mkbound, whether it is a fixed or moving boundary
+            and the centre of its particles' box: ``targets(mkbound) -> (mk, ok, (x, y, z))``.
         outdir: where the CSV files go (None: computed, not written).
         file: the case file (for error messages).
 
@@ -111,9 +111,6 @@ class GaugeSystem:
                 self.warnings.append(f"{file}:{g.line}: <mesh> gauge '{g.name}' is not computed by this version")
                 continue
             tm = g.timing
-            if tm.savevtkpart:
-                self.warnings.append(f"{file}:{g.line}: gauge '{g.name}': savevtkpart is not written by this version "
-                                     "(the CSV is)")
             kind, header = CSV_HEADERS[type(g)]
             compute = (tout if tm.computedt is None else tm.computedt, tm.computestart or 0.0,
                        tmax if tm.computeend is None else tm.computeend)
@@ -130,12 +127,13 @@ class GaugeSystem:
                 item.params["distlimit"] = float(np.float32(g.distlimit * {"m": 1.0, "dp": c.dp, "h": c.h}
                                                             [g.distlimit_unit]))
             elif isinstance(g, ForceGauge):
-                mk, ok = targets(g.mkbound)
+                mk, ok, centre = targets(g.mkbound)
                 if not ok:
                     raise CaseError(f"force gauge '{g.name}': mkbound={g.mkbound} has no fixed or moving boundary "
                                     "particles (only fixed or moving particles are allowed)", file=file, line=g.line,
                                     element="force")
                 item.params["mk"] = mk
+                item.params["centre"] = centre
             self.items.append(item)
 
     # ------------------------------------------------------------------ computing
@@ -219,6 +217,35 @@ class GaugeSystem:
                 os.close(fd)
             it.started = True
             it.rows.clear()
+
+    def write_vtk(self, part: int) -> list[Path]:
+        """``savevtkpart``: the last value of each such gauge as ``gaugesvtks/Gauges<Kind>_<name>_XXXX.vtu`` (one
+        point: the velocity point, the surface point, the highest point with its height, the target's initial
+        centre with the force), at output ``part``."""
+        from sphlink.io.vtk import write_particles_vtu
+
+        out: list[Path] = []
+        if self.outdir is None:
+            return out
+        for it in self.items:
+            if not it.gauge.timing.savevtkpart or it.last is None:
+                continue
+            g, (_, value) = it.gauge, it.last
+            kind = CSV_HEADERS[type(g)][0]
+            if isinstance(g, VelocityGauge):
+                pos, fields = np.array([g.point]), {"Vel": np.asarray(value, np.float32)[None, :]}
+            elif isinstance(g, SwlGauge):
+                pos, fields = np.asarray(value, float)[None, :], {}
+            elif isinstance(g, MaxZGauge):
+                pos = np.array([[g.point0[0], g.point0[1], float(value[0])]])
+                fields = {"Height": np.array([float(value[0]) - g.point0[2]], np.float32)}
+            else:
+                pos = np.asarray(it.params["centre"], float)[None, :]
+                fields = {"Force": np.asarray(value, np.float32)[None, :]}
+            path = self.outdir / "gaugesvtks" / f"Gauges{kind}_{g.name}_{part:04d}.vtu"
+            write_particles_vtu(path, pos, fields)
+            out.append(path)
+        return out
 
     # ------------------------------------------------------------------ checkpoints
     def state_dict(self) -> dict[str, np.ndarray]:

@@ -560,10 +560,13 @@ class Simulation:
 
         c, cfg, p = self.particles.constants, self.config, self.particles
 
-        def targets(mkbound: int) -> tuple[int, bool]:
+        def targets(mkbound: int) -> tuple[int, bool, tuple[float, float, float]]:
             mk = int(self.case.mkconfig.mk_of_bound(mkbound))
             sel = p.mk == mk
-            return mk, bool(np.any(sel) and np.all(p.ptype[sel] <= 1))
+            ok = bool(np.any(sel) and np.all(p.ptype[sel] <= 1))
+            centre = tuple(float(v) for v in 0.5 * (p.pos[sel].min(axis=0) + p.pos[sel].max(axis=0))) if ok \
+                else (0.0, 0.0, 0.0)
+            return mk, ok, centre
 
         gc = GaugeConstants(dim=c.dim, dp=c.dp, h=c.h, massfluid=c.massfluid, massbound=c.massbound, rhop0=c.rhop0,
                             b=c.b, gamma=c.gamma, domain_min=tuple(float(v) for v in cfg.domain_min),
@@ -603,6 +606,7 @@ class Simulation:
             self.waves.write_outputs(self.outdir)
         if self.gauges is not None:
             self.gauges.flush()
+            self.gauges.write_vtk(part)
         self.t_output += time.perf_counter() - t0
         timers = self.solver.timers
         self._rows.append({
@@ -922,7 +926,8 @@ class Simulation:
         if self.coupling is not None and self._body_rows:
             self._write_floatings_csv()
             write_pvd(out / f"{self.case.name}_bodies.pvd", self._pvd_bodies)
-        for folder, prefix in (("particles", "Part_"), ("bodies", "Bodies_"), ("SpringVtk", "Chrono_Springs_")):
+        for folder, prefix in (("particles", "Part_"), ("bodies", "Bodies_"), ("SpringVtk", "Chrono_Springs_"),
+                               ("gaugesvtks", "Gauges.+_")):
             pat = re.compile(rf"^{prefix}(\d+)\.(vtu|vtk)$")
             d = out / folder
             for f in d.iterdir() if d.is_dir() else ():

@@ -7,7 +7,7 @@ with a unique ``name`` and its own timing elements overriding the defaults:
 * ``<computedt value>`` (s; default TimeOut, 0: every step), ``<computetime start end>`` (default the whole run);
 * ``<output value>`` (write the CSV; default **false**, as DualSPHysics), ``<outputdt value>`` (default TimeOut,
   0: every computed value), ``<outputtime start end>``;
-* ``<savevtkpart value>`` (VTK of the gauge at every PART; read, not written by this version).
+* ``<savevtkpart value>`` (the gauge's point and value at every output, ``gaugesvtks/``).
 
 Kind-specific elements: ``<velocity>`` ``<point>``; ``<swl>`` ``<point0>``, ``<point2>``, ``<pointdp value|coefdp>``
 and ``<masslimit value|coef>`` (default 0.4·massfluid in 2-D, 0.5 in 3-D); ``<maxz>`` ``<point0>``,

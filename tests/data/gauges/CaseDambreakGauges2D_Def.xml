@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- sphlink test case (tests/test_gauges.py): examples/dambreak2d/CaseDambreak2D_Def.xml with one gauge of each
-     kind DualSPHysics computes: velocity at (0.5, 0.1), a vertical Swl line at x = 0.5, a MaxZ line at x = 1.2,
+     kind DualSPHysics computes: velocity at (0.5, 0.1) (also as gaugesvtks/ VTU files), a vertical Swl line at x = 0.5, a MaxZ line at x = 1.2,
      the force on the tank (mkbound 0, every step), and a <mesh> gauge (read, reported as not computed). -->
 <case>
     <casedef>
@@ -55,6 +55,7 @@
                     <outputdt value="0.02" />
                 </default>
                 <velocity name="V1">
+                    <savevtkpart value="true" />
                     <point x="0.5" y="0" z="0.1" />
                 </velocity>
                 <swl name="S1">

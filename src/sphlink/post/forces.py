@@ -38,12 +38,10 @@ from typing import Any
 
 import numpy as np
 from numba import njit
-from scipy.spatial import cKDTree
 
 from sphlink.measure import load_run, read_particles
 from sphlink.sph.constants import ALMOST_ZERO
-from sphlink.sph.eos import compute_pressure
-from sphlink.sph.gauges import _pressure_force
+from sphlink.sph.gauges import fluid_pairs, pressure_accelerations
 from sphlink.sph.kernels import kernel_constants, wendland_fac
 
 __all__ = ["compute_forces", "write_forces_csv", "FORCE_FIELDS", "CSV_COLUMNS", "METHODS"]
@@ -137,29 +135,14 @@ def pairwise_accelerations(target_pos: np.ndarray, target_vel: np.ndarray, targe
                            visco: float = 0.0) -> np.ndarray:
     """Acceleration (n, 3) [m/s^2] the fluid gives each target particle: the force gauge's pressure term plus,
     with ``visco`` > 0 (Visco·ViscoBoundFactor), DualSPHysics' artificial viscosity."""
-    ace = np.zeros((len(target_pos), 3), np.float32)
     if len(target_pos) == 0 or len(fluid_pos) == 0:
-        return ace
-    tree = cKDTree(fluid_pos)
-    lists = tree.query_ball_point(target_pos, 2.0 * h * (1 + 1e-9))
-    counts = np.array([len(x) for x in lists], dtype=np.int64)
-    ti = np.repeat(np.arange(len(target_pos)), counts)
-    fj = np.concatenate([np.asarray(x, dtype=np.int64) for x in lists]) if counts.sum() else np.zeros(0, np.int64)
-    d = target_pos[ti] - fluid_pos[fj]
-    r2 = np.einsum("ij,ij->i", d, d)
-    keep = np.float32(r2) <= np.float32(4.0 * h * h)
-    ti, fj, d = ti[keep], fj[keep], d[keep]
-
-    def press(rho):
-        out = np.empty(len(rho), np.float32)
-        compute_pressure(np.ascontiguousarray(rho, np.float32), rhop0, b, gamma, out)
-        return out
-
+        return np.zeros((len(target_pos), 3), np.float32)
+    ti, fj, d = fluid_pairs(target_pos, fluid_pos, h)
+    ace = pressure_accelerations(ti, fj, d, len(target_pos), target_rho, fluid_rho, massfluid, h, dim, rhop0, b,
+                                 gamma)
     rt, rf = np.ascontiguousarray(target_rho, np.float32), np.ascontiguousarray(fluid_rho, np.float32)
     kc = kernel_constants(dim, h)
     dx, dy, dz = d[:, 0].copy(), d[:, 1].copy(), d[:, 2].copy()
-    _pressure_force(ti, fj, dx, dy, dz, rt, press(rt), rf, press(rf), float(massfluid), kc, np.float32(ALMOST_ZERO),
-                    ace)
     if visco > 0:
         dv = (np.asarray(target_vel, np.float32)[ti] - np.asarray(fluid_vel, np.float32)[fj]).astype(np.float32)
         _viscous_force(ti, fj, dx, dy, dz, rt, rf, dv[:, 0].copy(), dv[:, 1].copy(), dv[:, 2].copy(),

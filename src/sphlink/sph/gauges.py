@@ -29,7 +29,7 @@ from sphlink.sph.eos import compute_pressure
 from sphlink.sph.interpolation import surface_along_line
 from sphlink.sph.kernels import kernel_constants, wendland_fac, wendland_w
 
-__all__ = ["gauge_velocity", "gauge_swl", "gauge_maxz", "gauge_force"]
+__all__ = ["gauge_velocity", "gauge_swl", "gauge_maxz", "gauge_force", "fluid_pairs", "pressure_accelerations"]
 
 
 @njit(cache=True)
@@ -96,12 +96,11 @@ def _pressure_force(ti, fj, dx, dy, dz, rho_t, p_t, rho_f, p_f, massfluid, kc, a
         ace[i, 2] += c * (fac * np.float32(dz[k]))
 
 
-def gauge_force(target_pos: np.ndarray, target_rho: np.ndarray, fluid_pos: np.ndarray, fluid_rho: np.ndarray,
-                massfluid: float, massbound: float, h: float, dim: int, rhop0: float, b: float,
-                gamma: float) -> np.ndarray:
-    """Force gauge value (3,) [N] on the target particles (their positions and densities)."""
+def fluid_pairs(target_pos: np.ndarray, fluid_pos: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(target index, fluid index, target − fluid vector) of every pair within 2h (float32 distance, as the
+    solver) [m]."""
     if len(target_pos) == 0 or len(fluid_pos) == 0:
-        return np.zeros(3)
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 3))
     tree = cKDTree(fluid_pos)
     lists = tree.query_ball_point(target_pos, 2.0 * h * (1 + 1e-9))
     counts = np.array([len(x) for x in lists], dtype=np.int64)
@@ -110,7 +109,14 @@ def gauge_force(target_pos: np.ndarray, target_rho: np.ndarray, fluid_pos: np.nd
     d = target_pos[ti] - fluid_pos[fj]
     r2 = np.einsum("ij,ij->i", d, d)
     keep = np.float32(r2) <= np.float32(4.0 * h * h)
-    ti, fj, d = ti[keep], fj[keep], d[keep]
+    return ti[keep], fj[keep], d[keep]
+
+
+def pressure_accelerations(ti: np.ndarray, fj: np.ndarray, d: np.ndarray, ntarget: int, target_rho: np.ndarray,
+                           fluid_rho: np.ndarray, massfluid: float, h: float, dim: int, rhop0: float, b: float,
+                           gamma: float) -> np.ndarray:
+    """Pressure acceleration (ntarget, 3) float32 [m/s²] of the target particles from the fluid pairs of
+    :func:`fluid_pairs` (the force gauge's term, without the target's mass)."""
 
     def press(rho):
         out = np.empty(len(rho), np.float32)
@@ -118,8 +124,20 @@ def gauge_force(target_pos: np.ndarray, target_rho: np.ndarray, fluid_pos: np.nd
         return out
 
     rt, rf = np.ascontiguousarray(target_rho, np.float32), np.ascontiguousarray(fluid_rho, np.float32)
-    ace = np.zeros((len(target_pos), 3), np.float32)
+    ace = np.zeros((ntarget, 3), np.float32)
     _pressure_force(ti, fj, d[:, 0].copy(), d[:, 1].copy(), d[:, 2].copy(), rt, press(rt), rf, press(rf),
                     float(massfluid), kernel_constants(dim, h), np.float32(ALMOST_ZERO), ace)
+    return ace
+
+
+def gauge_force(target_pos: np.ndarray, target_rho: np.ndarray, fluid_pos: np.ndarray, fluid_rho: np.ndarray,
+                massfluid: float, massbound: float, h: float, dim: int, rhop0: float, b: float,
+                gamma: float) -> np.ndarray:
+    """Force gauge value (3,) [N] on the target particles (their positions and densities)."""
+    if len(target_pos) == 0 or len(fluid_pos) == 0:
+        return np.zeros(3)
+    ti, fj, d = fluid_pairs(target_pos, fluid_pos, h)
+    ace = pressure_accelerations(ti, fj, d, len(target_pos), target_rho, fluid_rho, massfluid, h, dim, rhop0, b,
+                                 gamma)
     total = ace.astype(np.float64).sum(axis=0)
     return (total * np.float32(massbound)).astype(np.float32).astype(np.float64)

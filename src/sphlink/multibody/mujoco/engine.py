@@ -515,7 +515,7 @@ class MujocoEngine:
 
     def advance(self, t: float, dt: float, loads: BodyLoads, commit: bool) -> BodyStates:
         assert self.model is not None and self.system is not None, "configure() first"
-        m, d = self.model, self.data
+        d = self.data
         pause = self.system.ftpause
         tol = 1e-9 * max(dt, 1e-300)
         self._restore()
@@ -548,15 +548,7 @@ class MujocoEngine:
         self._friction = self._tendon_friction()  # before the efc arrays are rebuilt below
         if imposed:
             self._impose_velocities(t + dt)
-        # positions, tendon lengths and velocities at the new state (mj_step leaves them at the old one); the
-        # full mj_fwdPosition would also redo collision detection and the constraints (0.05 ms of 0.25 ms)
-        if m.ntendon:
-            mujoco.mj_fwdPosition(m, d)
-            mujoco.mj_fwdVelocity(m, d)
-        else:
-            mujoco.mj_kinematics(m, d)
-            mujoco.mj_comPos(m, d)
-            mujoco.mj_comVel(m, d)
+        self._derived()
         new = self._read_states()
         if commit:
             self._paused = False
@@ -566,6 +558,18 @@ class MujocoEngine:
             self._report = self._make_report(loads)
             self._commit_save(new)
         return new
+
+    def _derived(self) -> None:
+        """Positions, tendon lengths and velocities at the current qpos/qvel (mj_step leaves them at the old state);
+        the full mj_fwdPosition would also redo collision detection and the constraints (0.05 ms of 0.25 ms)."""
+        m, d = self.model, self.data
+        if m.ntendon:
+            mujoco.mj_fwdPosition(m, d)
+            mujoco.mj_fwdVelocity(m, d)
+        else:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            mujoco.mj_comVel(m, d)
 
     def _set_step(self, h: float) -> None:
         """Integrator step h, and the joints' and dry frictions' constraint time constant 2h."""
@@ -786,14 +790,7 @@ class MujocoEngine:
         if self.contacts is not None:
             self.contacts.load_state_dict({k[len("contacts/"):]: v for k, v in st.items()
                                            if k.startswith("contacts/")})
-        # the derived quantities an advance leaves (positions, sites, tendon lengths), for outputs
-        if m.ntendon:
-            mujoco.mj_fwdPosition(m, d)
-            mujoco.mj_fwdVelocity(m, d)
-        else:
-            mujoco.mj_kinematics(m, d)
-            mujoco.mj_comPos(m, d)
-            mujoco.mj_comVel(m, d)
+        self._derived()  # what an advance leaves (positions, sites, tendon lengths), for outputs
 
     def summary(self) -> str:
         assert self.system is not None and self.model is not None
